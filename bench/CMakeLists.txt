@@ -1,0 +1,1 @@
+# bench/: Release benchmarks (figures in docs/performance.md)

@@ -1,0 +1,61 @@
+// Optimality and infeasibility certificates, computed from the problem data and a candidate answer only —
+// never from a solver's internal state — so that they can judge any solver (jrl-qp's kkt test is the model).
+#pragma once
+
+#include <steepwalk/qp/problem.hpp>
+
+namespace steepwalk::qp {
+
+/// Multiplier sign convention (used by the solver and by these checks): the Lagrangian is
+///     L(x, y, z) = ½ xᵀHx + gᵀx + yᵀ C x + zᵀ x   (plus constants),
+/// stationarity is H x + g + Cᵀ y + z = 0, and y_i > 0 means row i is held at its upper bound hi_i, y_i < 0 at its
+/// lower bound lo_i (likewise z_j for xhi_j / xlo_j). Equality rows take either sign.
+///
+/// Scaled KKT residuals, each dimensionless (∞-norms throughout; ‖Cx‖ means ‖C x‖∞):
+///   stationarity    = ‖Hx + g + Cᵀy + z‖ / (1 + max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖))
+///   primal          = max violation of lo ≤ Cx ≤ hi and xlo ≤ x ≤ xhi / (1 + max(‖Cx‖, ‖x‖))
+///   dual_sign       = largest multiplier of the wrong sign (y_i > 0 with no upper bound, y_i < 0 with no lower
+///                     bound, same for z) / (1 + ‖(y, z)‖)
+///   complementarity = max_i (y_i⁺ |hi_i − C_i x| + y_i⁻ |C_i x − lo_i|, same for z) / ((1 + ‖(y,z)‖)(1 + max(‖Cx‖, ‖x‖)))
+/// A product with an infinite bound counts as 0 when its multiplier is 0 and as +inf otherwise (caught by dual_sign).
+struct KktResiduals {
+  double stationarity = 0.0;
+  double primal = 0.0;
+  double dual_sign = 0.0;
+  double complementarity = 0.0;
+  /// The largest of the four: the single figure `kkt` that the tools print.
+  [[nodiscard]] double max() const noexcept;
+};
+
+/// Residuals of (x, y, z) for problem p. x and z have n entries, y has m. Bounds of magnitude ≥ infinity are absent.
+/// Returns +inf residuals (never NaN) when an input is non-finite or has the wrong size.
+[[nodiscard]] KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& x,
+                                         const Eigen::Ref<const Eigen::VectorXd>& y,
+                                         const Eigen::Ref<const Eigen::VectorXd>& z, double infinity = 1e20) noexcept;
+
+/// Check of a Farkas certificate of primal infeasibility: multipliers (y, z), not all zero, with
+///     Cᵀy + z = 0   and   Σ_i (y_i⁺ hi_i − y_i⁻ lo_i) + Σ_j (z_j⁺ xhi_j − z_j⁻ xlo_j) < 0,
+/// where a multiplier that would multiply an absent bound must be zero. For any feasible x, yᵀCx + zᵀx = 0 would be
+/// bounded above by that negative sum: a contradiction, so no feasible x exists.
+struct FarkasCheck {
+  double residual = 0.0;  ///< ‖Cᵀy + z‖∞ / (‖(y,z)‖∞ · (1 + max row norm of C)), dimensionless
+  double gap = 0.0;       ///< the bound sum divided by ‖(y,z)‖∞ (1 + max |finite bound|); must be < 0
+  double wrong_sign = 0.0;  ///< largest multiplier (relative to ‖(y,z)‖∞) that multiplies an absent bound
+  bool valid = false;     ///< residual ≤ tol, wrong_sign ≤ tol and gap < −tol
+};
+[[nodiscard]] FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& y,
+                                       const Eigen::Ref<const Eigen::VectorXd>& z, double infinity = 1e20,
+                                       double tol = 1e-9) noexcept;
+
+/// Check of an unboundedness certificate: a direction d (n entries) with H d = 0, gᵀd < 0 and d in the recession
+/// cone of the constraints (C_i d ≤ 0 when hi_i is finite, ≥ 0 when lo_i is finite; same for the bounds).
+struct RayCheck {
+  double curvature = 0.0;  ///< ‖H d‖∞ / (‖d‖∞ (1 + ‖H‖∞))
+  double descent = 0.0;    ///< gᵀd / (‖d‖∞ (1 + ‖g‖∞)); must be < 0
+  double recession = 0.0;  ///< largest violation of the recession cone / (‖d‖∞ (1 + max row norm of C))
+  bool valid = false;
+};
+[[nodiscard]] RayCheck check_unbounded_ray(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& d,
+                                           double infinity = 1e20, double tol = 1e-9) noexcept;
+
+}  // namespace steepwalk::qp

@@ -1,0 +1,6 @@
+# One library target per module; dependencies point one way (docs/architecture.md):
+#   qp (Eigen only)   model   estimation -> model   control -> model, qp   safety -> model   gait -> control
+#   the C ABI (steepwalk::steepwalk) composes the tick. sim/ and the adapter use the core, never the reverse.
+add_subdirectory(qp)
+add_subdirectory(model)
+add_subdirectory(cli)

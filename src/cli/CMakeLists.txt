@@ -1,0 +1,1 @@
+# steepwalk CLI (being implemented)

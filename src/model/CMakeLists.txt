@@ -1,0 +1,1 @@
+# steepwalk::model — HyQ kinematics, inertias, torque limits (being implemented)

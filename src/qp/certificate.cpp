@@ -1,0 +1,2 @@
+// placeholder: being implemented
+namespace steepwalk::qp {}

@@ -1,0 +1,1 @@
+# install-tree consumer test (being implemented)

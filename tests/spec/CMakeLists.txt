@@ -1,0 +1,10 @@
+# Traceability: every requirement in spec/requirements.yaml names tests that exist and carry its ID as a label,
+# and every SW-* label on a test names a requirement. Only meaningful where every test is configured (the full,
+# Release-style build with verification/): the sanitizer build leaves verification/ out by design.
+if(STEEPWALK_BUILD_VERIFICATION)
+  add_test(NAME spec_traceability
+           COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_traceability.py
+                   --spec ${PROJECT_SOURCE_DIR}/spec/requirements.yaml --build-dir ${PROJECT_BINARY_DIR}
+                   --ctest ${CMAKE_CTEST_COMMAND})
+  steepwalk_test_properties(spec_traceability REQS SW-SPEC-001 LABELS spec)
+endif()
