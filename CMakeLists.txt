@@ -57,3 +57,4 @@ if(STEEPWALK_BUILD_FUZZ)
 endif()
 
 include(SteepwalkInstall)
+steepwalk_write_module_graph()

@@ -56,3 +56,15 @@ function(steepwalk_test_properties name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_REQS};${ARG_LABELS}" TIMEOUT ${timeout}
                        ENVIRONMENT "STEEPWALK_SHARED_DIR=${STEEPWALK_SHARED_DIR};STEEPWALK_SOURCE_DIR=${PROJECT_SOURCE_DIR};${ARG_ENV}")
 endfunction()
+
+# Writes <build>/module_graph.txt: one line per module library, "target|LINK_LIBRARIES|INTERFACE_LINK_LIBRARIES",
+# read by tests/spec/check_module_graph.py (the dependency rules of docs/architecture.md). Call once, at the end of
+# the top-level CMakeLists.txt, when every module exists.
+function(steepwalk_write_module_graph)
+  get_property(targets GLOBAL PROPERTY STEEPWALK_EXPORTED_TARGETS)
+  set(content "")
+  foreach(t IN LISTS targets)
+    string(APPEND content "${t}|$<TARGET_PROPERTY:${t},LINK_LIBRARIES>|$<TARGET_PROPERTY:${t},INTERFACE_LINK_LIBRARIES>\n")
+  endforeach()
+  file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/module_graph.txt CONTENT "${content}")
+endfunction()

@@ -11,3 +11,493 @@ requirements:
     source: "issue 2 §1 (traceability)"
     verification: "test: tests/spec/check_traceability.py over `ctest --show-only=json-v1`"
     tests: [spec_traceability]
+
+  # Requirements for the dense QP solver and its certificates (helper "solver"; IDs SW-QP-001 … SW-QP-049).
+  # The lead merges this draft into spec/requirements.yaml.
+  - id: SW-QP-001
+    statement: >-
+      steepwalk::qp::Solver solves minimise ½xᵀHx + gᵀx subject to lo ≤ Cx ≤ hi and xlo ≤ x ≤ xhi (row i an
+      equality when lo_i = hi_i; a bound with |b| ≥ Settings::infinity is absent) and reports exactly one Status of
+      solved, solved-inaccurate, primal-infeasible, unbounded, non-convex, max-iterations, invalid-input, each with a
+      NUL-terminated message; status_name() gives the fixed spelling of each.
+    source: issue 2 §3 (QP form and status set); paper eq. 6-8 (the GRF problem is an instance)
+    verification: test — qp_solver_unit checks hand-solved problems of every constraint kind and every status name
+    tests: [qp_solver_unit]
+  - id: SW-QP-002
+    statement: >-
+      Every solve ends with kkt_residuals(problem, x, y, z) computed from the problem and the answer only (never from
+      solver state), stored in Result::kkt; the status is solved only when KktResiduals::max() ≤
+      Settings::kkt_tolerance (1e-9), otherwise solved-inaccurate. The residuals are the scaled stationarity, primal
+      violation, wrong-sign multiplier and complementarity measures defined in certificate.hpp.
+    source: issue 2 §3 (honest certificate on every solve); ANCHORS.md (residual stopping rules report wrong answers)
+    verification: >-
+      test — qp_solver_unit compares Result::kkt with an outside kkt_residuals call; qp_solver_properties requires
+      KKT ≤ 1e-9 on random problems; qp_certificate_unit shows the residuals reject perturbed answers
+    tests: [qp_solver_unit, qp_solver_properties, qp_certificate_unit]
+  - id: SW-QP-003
+    statement: >-
+      When the constraints are inconsistent the solver returns primal-infeasible with a Farkas certificate (y, z) in
+      y()/z() that check_farkas() accepts (Cᵀy + z = 0, negative bound sum, no multiplier on an absent bound); a
+      feasible problem is never reported infeasible.
+    source: issue 2 §3; Goldfarb & Idnani 1983 (a constraint that can be neither added nor made room for)
+    verification: >-
+      test — qp_solver_unit (x ≥ 1 with x ≤ 0; contradictory dependent equalities); qp_solver_properties builds
+      infeasible problems from positive row combinations and feasible ones around a known point
+    tests: [qp_solver_unit, qp_solver_properties, qp_certificate_unit]
+  - id: SW-QP-004
+    statement: >-
+      When H has an eigenvalue below −nonconvex_tolerance·‖H‖₂ the solver returns non-convex with that smallest
+      eigenvalue in Result::min_eigenvalue and in the message; round-off-sized negative eigenvalues are tolerated.
+    source: issue 2 §3 (non-convex detection with the offending value)
+    verification: test — qp_solver_unit and qp_solver_bad_input check status, the eigenvalue to 1e-12 and the message
+    tests: [qp_solver_unit, qp_solver_bad_input]
+  - id: SW-QP-005
+    statement: >-
+      Positive semidefinite H (no Cholesky factor) is solved by proximal-point outer iterations on H + ρI with a
+      polish on the settled active set using the true H; Result::outer_iterations reports the outer iterations.
+    source: issue 2 §3; Maros–Mészáros README (many problems only semidefinite, e.g. QAFIRO rank 3 of 32)
+    verification: >-
+      test — qp_solver_unit (semidefinite problem, an LP with H = 0) checks the hand-computed optimum and KKT ≤ 1e-9;
+      analysis — all 28 Maros–Mészáros problems solved to KKT ≤ 1e-9 by the conformance run
+    tests: [qp_solver_unit]
+  - id: SW-QP-006
+    statement: >-
+      An objective unbounded below (semidefinite H only) gives status unbounded with a ray d in direction() that
+      check_unbounded_ray() accepts (H d = 0, gᵀd < 0, d in the recession cone of the constraints).
+    source: issue 2 §3
+    verification: test — qp_solver_unit checks the ray with check_unbounded_ray; qp_certificate_unit checks the check
+    tests: [qp_solver_unit, qp_certificate_unit]
+  - id: SW-QP-007
+    statement: >-
+      solve(p, true) starts from the previous solve's active set (or the one given to set_active_set(), entries out
+      of range ignored) and returns the same answer as a cold start, still certified: on strictly convex problems the
+      same x up to round-off (≤ 1e-9 relative on the random property problems; 3.4e-9 on the GRF set, whose H has
+      condition ≈ 1e7).
+    source: issue 2 §3 (warm start along 1 kHz GRF sequences); ANCHORS.md (active set changes on 0.26 % of ticks)
+    verification: >-
+      test — qp_solver_properties solves sequences of perturbed problems warm and cold and compares x;
+      qp_solver_unit seeds a right and a wrong active set
+    tests: [qp_solver_properties, qp_solver_unit]
+  - id: SW-QP-008
+    statement: >-
+      Solver::solve() is noexcept and performs no heap allocation on any path (cold, warm, semidefinite, infeasible,
+      unbounded, non-convex, invalid input) for every instantiation: all buffers are sized in the constructor.
+    source: issue 2 §3; real-time rule of the control tick (common rules — never allocate on a real-time path)
+    verification: >-
+      test — qp_solver_no_alloc wraps each solve in AllocationGuard (operator new everywhere, malloc where interposed,
+      Eigen's no-malloc check) and requires zero counts; inspection — solve() is declared noexcept
+    tests: [qp_solver_no_alloc]
+  - id: SW-QP-009
+    statement: >-
+      Invalid input returns invalid-input with a message naming the offending value and a finite x: NaN/Inf in H, g
+      or C; NaN bounds or an infinite bound on the wrong side; lo > hi; xlo > xhi; n = 0, n > max_n, m > max_m or
+      inconsistent sizes; an entry (or finite bound) above max_magnitude (1e100); H asymmetric beyond
+      symmetry_tolerance·(1 + max|H|).
+    source: issue 2 §3 (invalid input list and message examples)
+    verification: test — qp_solver_bad_input checks status, message (regex) and finite x for each case
+    tests: [qp_solver_bad_input]
+  - id: SW-QP-010
+    statement: >-
+      Solver<12,20> (GrfSolver4, 4 feet in stance) and Solver<9,15> (GrfSolver3) use fixed-capacity Eigen storage
+      and give the dynamic solver's answers; all three instantiations are compiled in solver.cpp.
+    source: paper eq. 7-8 (3c forces, 5c rows for c stance feet); issue 2 §3
+    verification: >-
+      test — qp_solver_properties compares fixed-size and dynamic answers; qp_solver_unit and qp_solver_no_alloc
+      exercise each instantiation
+    tests: [qp_solver_properties, qp_solver_unit, qp_solver_no_alloc]
+  - id: SW-QP-011
+    statement: >-
+      The answer is invariant under positive scaling of a row with its bounds (x unchanged; the scaled-back
+      multipliers certify the original problem) and under permutation of rows and of variables (x permutes alike).
+    source: rationale — the most-violated choice is normalised by the row norm and constraints are handled by index
+    verification: test — qp_solver_properties (random problems, scale factors 1e-3 … 1e3, random permutations)
+    tests: [qp_solver_properties]
+  - id: SW-QP-012
+    statement: >-
+      kkt_residuals, check_farkas and check_unbounded_ray judge any candidate from the problem data alone, reject
+      wrong answers (perturbed optimum, wrong-sign multipliers, non-certificates) and return +inf, never NaN, for
+      non-finite input or wrong sizes; they neither allocate nor throw.
+    source: issue 2 §3; jrl-qp kkt test (an independent certificate)
+    verification: test — qp_certificate_unit with hand-computed values
+    tests: [qp_certificate_unit]
+  - id: SW-QP-013
+    statement: >-
+      A two-sided row is one constraint whose active side follows the violated bound, bounds on x are handled by
+      index (never as dense rows), equalities enter first and are never dropped; active_set() reports each active
+      constraint with its side (index k ≥ m for the bound on x[k − m]).
+    source: issue 2 §3 (no splitting of two-sided rows; no dense unit rows)
+    verification: >-
+      test — qp_solver_unit checks the active side of a two-sided row at each side and of a bound; inspection of
+      solver.cpp
+    tests: [qp_solver_unit]
+  - id: SW-QP-014
+    statement: >-
+      The Solver constructor validates max_n ≥ 1, 0 ≤ max_m, the compile-time capacities of fixed instantiations and
+      the settings, throwing std::invalid_argument whose message names the offending value.
+    source: common rules (configuration-time code validates and throws)
+    verification: test — qp_solver_unit
+    tests: [qp_solver_unit]
+  - id: SW-QP-015
+    statement: >-
+      The active-set iterations per solve are limited by Settings::max_iterations, or automatically by
+      50·(n + m) + 1000 when it is 0; reaching the limit gives max-iterations with a finite last iterate.
+    source: issue 2 §3 (max iterations, generous automatic limit)
+    verification: test — qp_solver_unit (limit 1 on a problem needing 3 additions; the automatic limit solves it)
+    tests: [qp_solver_unit]
+
+  # Requirements drafted by helper "cli": the .qp file I/O, the `steepwalk` program (qp solve / qp bench), the QP
+  # conformance suite and the install package. IDs SW-QP-050..079 and SW-BUILD-001..009.
+  - id: SW-QP-050
+    statement: >-
+      read_qp_file/read_qp_stream read the `.qp` format of shared/qp/FORMAT.md (white-space separated tokens, `#`
+      comments to end of line, keys in the documented order, C/lo/hi omitted when m = 0, optional c0, fstar, xstar
+      and `seq K step T`, inf/-inf bounds) and reject every malformed input (unknown, missing or out-of-order key,
+      wrong count of numbers, non-number, NaN, inf outside lo/hi/xlo/xhi, n <= 0, m < 0, missing `end`, empty file)
+      with a ParseError whose what() is "FILE:LINE: expected <what>, got '<token>'" (or "got end of file"); a
+      corrupt size cannot make the reader allocate more than the input could fill.
+    source: >-
+      shared/qp/FORMAT.md; configuration-time input validation rule (docs/architecture.md, STYLE.md "Contracts that speak")
+    verification: >-
+      test — qp_file_unit checks the exact message, file and line of 36 malformed inputs, comments, inf bounds, m = 0 and seq lines
+    tests: [qp_file_unit]
+  - id: SW-QP-051
+    statement: >-
+      write_qp_stream writes every number with %.17g, so that reading back what it wrote reproduces every problem
+      bit for bit (including -0.0, subnormals, ±inf bounds, the largest doubles, fstar, xstar and seq/step); it throws
+      std::invalid_argument for a problem it cannot represent (empty name or one with white space or '#', inconsistent
+      sizes, seq without step).
+    source: >-
+      FORMAT.md ("Numbers are written with 17 significant digits"); exact round trip needed for reproducible test data
+    verification: >-
+      test — qp_file_unit: hand-made awkward problems, a RapidCheck property over random problems (fixed seed), and a full rewrite of the GRF and Maros–Mészáros files compared bit for bit
+    tests: [qp_file_unit]
+  - id: SW-QP-052
+    statement: >-
+      Reading the shared problem sets gives their documented contents: grf-groove-dev.qp holds 2 500 problems
+      (1 674 with n = 12, m = 20 and 826 with n = 9, m = 15), all with fstar and xstar, 2 000 of them in 40 sequences in
+      tick order; maros-meszaros/ holds 28 files of one problem each with the n and m of its README. Reading the
+      11 MB GRF file takes under 1 s in a Release build.
+    source: >-
+      shared/qp/ANCHORS.md, shared/qp/maros-meszaros/README.md; brief (parse speed)
+    verification: >-
+      test — qp_file_unit counts problems, sizes and sequences and times the GRF read (Release only; about 0.1 s measured)
+    tests: [qp_file_unit]
+  - id: SW-QP-053
+    statement: >-
+      `steepwalk qp solve FILE.qp` prints, for each problem in file order, one JSON object per line with name,
+      status (status_name), objective (½xᵀHx + gᵀx + c0), kkt (Result::kkt.max()), stationarity, primal, dual_sign,
+      complementarity, iterations, outer_iterations, active, warm_started, solve_ns (steady_clock around the solve
+      call), n, m, and, when the file gives references, obj_err = |f − f(xstar)|/(1 + |f(xstar)|) (f(xstar) by the
+      same objective function), x_err = ‖x − xstar‖∞/(1 + ‖xstar‖∞) and fstar_err = |f − fstar|/(1 + |fstar|), and the
+      answer x (%.17g); only this checking step reads fstar/xstar. A summary (counts by status, worst kkt/obj_err/fstar_err/x_err) goes to
+      stderr.
+    source: >-
+      brief for the CLI (issue 2 evidence); ANCHORS.md accuracy measures
+    verification: >-
+      test — the conformance checker requires every field with its JSON type, the problem count and order of the file, and n/m as the file states them; it re-reads each file with its own parser and recomputes objective and x_err from the printed x, which must agree with the printed figures
+    tests: [qp_conformance_grf_cold, qp_conformance_grf_warm, qp_conformance_maros_meszaros_cold, qp_conformance_maros_meszaros_warm]
+  - id: SW-QP-054
+    statement: >-
+      With --warm, `qp solve` reuses one solver for the whole file (DenseSolver sized for the largest n and m in the
+      file by default; with --solver fixed, Solver<9, 15> or Solver<12, 20>, whichever is the smallest that holds the
+      problem) and starts each problem from the previous problem's active set (solve(view, true)); every problem
+      after the first that a solver sees reports warm_started, none does in cold mode, and the warm answers meet the
+      same tolerances as the cold ones.
+    source: >-
+      brief (warm mode); ANCHORS.md (warm starts along the 1 kHz sequences)
+    verification: >-
+      test — the warm conformance runs (dense and fixed) check warm_started and the tolerances of SW-QP-058/059
+    tests: [qp_conformance_grf_warm, qp_conformance_maros_meszaros_warm, qp_conformance_grf_fixed_warm, qp_conformance_grf_cold, qp_conformance_maros_meszaros_cold]
+  - id: SW-QP-055
+    statement: >-
+      A bad command line (no or unknown command or subcommand, missing or extra FILE, unknown option, option without
+      its value, --reps/--filter-n not a positive integer, bad --solver) prints the usage on stderr, nothing on
+      stdout, and exits 2; a malformed .qp file prints the ParseError message (FILE:LINE: ...) and exits 1, as does an
+      unreadable file (message names the path); --help and --version exit 0.
+    source: >-
+      brief (CLI exit codes)
+    verification: >-
+      test — cli_usage runs 16 bad command lines, --help/--version, a malformed file for solve and bench, a missing file and an empty --filter-n selection
+    tests: [cli_usage]
+  - id: SW-QP-056
+    statement: >-
+      `steepwalk qp bench FILE.qp [--warm] [--reps R] [--filter-n N] [--solver dense|fixed] [--no-timing]` parses
+      once, sweeps the selected problems R times (default 100) in file order with one solver (warm: active set
+      carried from problem to problem), times each solve with steady_clock into a preallocated array, and prints
+      one JSON line with solves (= R × problems), failures (solves not solved), median_ns and p99_ns (nearest rank),
+      mean/min/max, and the same per class (n, m, group), group being cold, warm (a tick continuing the previous
+      problem's sequence: same seq, step + 1) or warm-other.
+    source: >-
+      brief (bench); ANCHORS.md (per size class, cold/warm figures)
+    verification: >-
+      test — cli_bench checks counts against the file read independently, class partition and sums, median ≤ p99, zero failures, for cold, warm+filter, warm+fixed and untimed runs
+    tests: [cli_bench]
+  - id: SW-QP-057
+    statement: >-
+      The bench sweep loop, and nothing else, is bracketed for callgrind (CALLGRIND_START_INSTRUMENTATION +
+      CALLGRIND_TOGGLE_COLLECT, and the reverse), so that scripts/callgrind-qp (valgrind --tool=callgrind
+      --collect-atstart=no --instr-atstart=no, bench run with --no-timing) reports instructions per solve =
+      total ÷ (R × problems), independent of R.
+    source: >-
+      brief (instruction counts for docs/performance.md); ANCHORS.md measures instructions per solve
+    verification: >-
+      test — cli_callgrind runs the script with R = 1 and R = 3 on the 9×15 GRF problems and requires the per-solve counts to agree within 1 % (measured 1.6e-5) and to exceed 3 000 (collection on)
+    tests: [cli_callgrind]
+  - id: SW-QP-058
+    statement: >-
+      Every one of the 2 500 problems of shared/qp/grf-groove-dev.qp is solved by `steepwalk qp solve`, cold and warm:
+      status solved, kkt ≤ 1e-9, obj_err ≤ 1e-7 and x_err ≤ 1e-6 against the file's reference (unique for every GRF
+      problem).
+    source: >-
+      issue 2 accuracy requirement; ANCHORS.md (references checked to KKT ≤ 1e-9; objective comparable to ~1e-9 relative because c0 ≈ 7e6 cancels)
+    verification: >-
+      test — conformance checker over the JSON of the CLI, one failure line per problem naming it; it also recomputes obj_err, x_err and the primal violation (≤ 1e-9) in Python from the file and the printed x (independent of the C++ certificate)
+    tests: [qp_conformance_grf_cold, qp_conformance_grf_warm, qp_conformance_grf_fixed_warm]
+  - id: SW-QP-059
+    statement: >-
+      Each of the 28 Maros–Mészáros problems of shared/qp/maros-meszaros/ is solved by `steepwalk qp solve`, cold and
+      warm: status solved, kkt ≤ 1e-9, obj_err ≤ 1e-7, and x_err ≤ 1e-6 except for DUALC8, QAFIRO and QADLITTL, whose
+      optimal point is not proven unique (README), where only the objective is compared.
+    source: >-
+      issue 2 accuracy requirement; shared/qp/maros-meszaros/README.md
+    verification: >-
+      test — conformance checker over the 28 files, one failure line per problem naming file and problem, with the same independent recomputation as SW-QP-058
+    tests: [qp_conformance_maros_meszaros_cold, qp_conformance_maros_meszaros_warm]
+  - id: SW-BUILD-001
+    statement: >-
+      `cmake --install` produces a relocatable CMake package: a separate project configured with
+      -DCMAKE_PREFIX_PATH=<prefix> finds it with find_package(steepwalk CONFIG REQUIRED), links steepwalk::qp, builds
+      and solves a QP correctly, and does so again after the prefix has been copied elsewhere and the original
+      deleted; no installed package file names the install prefix or the build tree.
+    source: >-
+      brief (install-tree consumer test); cmake/SteepwalkInstall.cmake
+    verification: >-
+      test — install_consumer (Release builds only) runs tests/install/run_install_test.cmake
+    tests: [install_consumer]
+  - id: SW-BUILD-002
+    statement: >-
+      The install tree contains the `steepwalk` program (bin/steepwalk, CMake target steepwalk_cli; the name
+      steepwalk::steepwalk stays free for the C ABI library), which runs from a moved prefix.
+    source: >-
+      brief (CLI install)
+    verification: >-
+      test — install_consumer runs the moved bin/steepwalk --version and qp solve on a small file
+    tests: [install_consumer]
+
+  # Requirements of steepwalk::model (HyQ model), drafted by helper "model" for the merge into spec/requirements.yaml.
+  # Reference data: shared/hyq/hyq_model.yaml (source keys S1, S2, D: PROVENANCE.md). Tests read it at run time.
+  - id: SW-MODEL-001
+    statement: >-
+      HyqModel computes the pose in the base frame B of every body (trunk, and per leg hipassembly, upperleg,
+      lowerleg), the foot sphere centre and the contact point (centre − r·n for a unit surface normal n) by composing
+      the URDF joint transforms (origin xyz, rpy with R = Rz(yaw) Ry(pitch) Rx(roll), rotation about the joint's local
+      axis), with the URDF leg order, joint signs and zeros.
+    source: >-
+      S1 hyq-description URDF (leg.urdf.xacro, hyq.urdf.xacro); hyq_model.yaml kinematics.urdf_joints; paper Sec. 2
+      (contact points of eq. 9) and Sec. 3.3 (foot placement).
+    verification: >-
+      test: feet at q = 0 match foot_in_base_at_q0 (1e-12 m) and at standing.default_pose match foot_centres_in_base
+      to the printed digits (5e-6 m); body poses agree with the leg functions and are proper rotations over random q;
+      left/right and front/hind mirror identities; rpy convention against Eigen's AngleAxis.
+    tests: [model_reference, model_kinematics]
+  - id: SW-MODEL-002
+    statement: >-
+      foot_jacobian returns ∂(foot centre in B)/∂q_leg (3×3) of each leg, exact to the finite-difference error.
+    source: Paper Sec. 4.1 (f_i ≈ −J_i⁻ᵀ τ_leg), Sec. 5.3 (τ = −S J_cᵀ f).
+    verification: >-
+      test (property): over random legs and q within the joint limits the Jacobian equals central differences
+      (h = 1e-6) to 1e-7 m/rad.
+    tests: [model_kinematics]
+  - id: SW-MODEL-003
+    statement: >-
+      inverse_kinematics solves the foot centre position in B in closed form with the URDF knee configuration (HAA
+      and KFE branches nearest the middle of their ranges: front knees backward, hind knees forward, "><"); it returns
+      kOk within the joint limits, kOutsideJointLimits (solution still written) when the closed-form solution violates
+      a limit, kUnreachable (output untouched) outside the workspace, kInvalidInput (output untouched) for a
+      non-finite target.
+    source: >-
+      hyq_model.yaml kinematics.base_aligned_at_zero (HAA axis ∓x of B, HFE ∥ KFE); S2 p.4 joint-angle
+      definitions; paper Sec. 3.3 (swing foot trajectory tracked in joint space).
+    verification: >-
+      test (property): IK∘FK = identity to 1e-8 rad within the limits; FK∘IK reaches every target generated by FK
+      over the full HFE/KFE circle to 1e-9 m with the status matching within_joint_limits; targets beyond
+      |upper|+|lower| or closer than ||upper|−|lower|| to the HFE origin are kUnreachable; NaN/inf → kInvalidInput;
+      default-pose feet give the default pose with the "><" knees.
+    tests: [model_kinematics]
+  - id: SW-MODEL-004
+    statement: >-
+      The joint position limits are the URDF's (HAA [−70°, 25°] on every leg; HFE [−50°, 70°] front, [−70°, 50°]
+      hind; KFE [−140°, −20°] front, [20°, 140°] hind); within_joint_limits is inclusive and false for NaN.
+    source: S1 common.xacro (sign reference RH leg) with leg.urdf.xacro's knee_bent_backward mirror; S2 p.4.
+    verification: >-
+      test: limits equal hyq_model.yaml joint_limits.position; boundaries inclusive, one ulp outside and NaN
+      rejected per joint.
+    tests: [model_reference, model_kinematics]
+  - id: SW-MODEL-005
+    statement: >-
+      The model carries the URDF inertial parameters of the 13 bodies (mass, CoM and inertia about the CoM in the
+      URDF link frame, with the leg reflections applied); total mass 84.756 kg.
+    source: S1 common.xacro inertial values with leg.urdf.xacro reflections; hyq_model.yaml inertia_urdf_link_frames,
+      robot.mass_total_model; cross-check inertia_base_aligned_frames (D).
+    verification: >-
+      test: every mass, CoM and inertia equals the reference (1e-15); rotated into B axes at q = 0 they equal the
+      base-aligned block; total mass equals mass_total_model.
+    tests: [model_reference]
+  - id: SW-MODEL-006
+    statement: >-
+      com(q) returns the whole-robot centre of mass in B and composite_inertia(q) the locked rotational inertia about
+      it in B axes (body inertias rotated plus the parallel-axis terms).
+    source: Paper eq. 1-2 (x_com, centroidal inertia I_G); hyq_model.yaml whole_body_derived (D, MuJoCo 2.2.2).
+    verification: >-
+      test: at the default pose and at q = 0 the CoM matches to 5e-6 m and the inertia to 5e-5 kg m² (the printed
+      digits of whole_body_derived).
+    tests: [model_reference]
+  - id: SW-MODEL-007
+    statement: >-
+      leg_gravity_torques(leg, q_leg, g_B) returns ∂V_leg/∂q_leg, the joint torques that hold the leg's three links
+      still against gravity g_B, for any gravity direction in B.
+    source: Paper Sec. 4.1 (foot force estimate f_i ≈ −J_i⁻ᵀ τ_leg, refined by removing the leg's own weight).
+    verification: >-
+      test (property): equals central differences of the leg potential energy computed independently from the body
+      poses, random q and random gravity direction, to 1e-7 N m.
+    tests: [model_dynamics]
+  - id: SW-MODEL-008
+    statement: >-
+      contact_jacobian(leg, q, R_WB, n_W) returns the 3×18 floating-base Jacobian, for ν = [v_B (W); ω (W); q̇], of the
+      lower-leg point at the foot contact (foot centre − r·n_W): J ν is that point's world velocity and Jᵀ f maps a
+      ground force to generalised forces.
+    source: Paper eq. 9 (τ_ff = −S J_cᵀ f), eq. 13 (N_c from J_c = [J_B J_q]), Sec. 5.3.
+    verification: >-
+      test (property): every column equals central differences of the world position of that material point under
+      base translation, base rotation about world axes and each joint, random poses/normals, to 1e-7.
+    tests: [model_dynamics]
+  - id: SW-MODEL-009
+    statement: >-
+      generalized_gravity(q, R_WB, g_W) returns the 18-vector g of M ν̇ + c + g = Sᵀτ + J_cᵀ f: the gradient of the
+      potential energy with respect to base translation (W), base rotation (W) and the 12 joints (S = [0 I]).
+    source: Paper eq. 13 (floating-base gravity compensation).
+    verification: >-
+      test (property): equals central differences of the whole-robot potential energy (computed independently) to
+      1e-6 for random joints, base orientation and gravity; base rows equal −M g.
+    tests: [model_dynamics]
+  - id: SW-MODEL-010
+    statement: >-
+      torque_limits returns symmetric positive joint torque bounds; the default model (kUrdfConstant) is the URDF
+      effort, 150 N m on every joint.
+    source: S1 common.xacro haa_limit = hfe_limit = kfe_limit = 150.
+    verification: >-
+      test: default parameters give 150 N m everywhere in the joint range, also via the explicit overload.
+    tests: [model_torque_limits]
+  - id: SW-MODEL-011
+    statement: >-
+      The lever model (kLeverArm) bounds HFE and KFE by F_max·l(θ) with the S2 lever arm l (θ = q on hind legs, −q on
+      front legs) and keeps HAA at the URDF effort; F_max = cylinder_force_max_N = 3333 N is an ASSUMPTION
+      (150 N m / 0.045 m), not a source value.
+    source: S2 p.7 lever geometry and formulas; paper Sec. 4.2.3 and 5.3 (angle-dependent HFE/KFE limit); hyq_model.yaml
+      actuation.torque_limit_model (cylinder_force_limit not found).
+    verification: >-
+      test: lever arms match lever_arm_table and at_default_pose to the printed 5 digits; maximum b = 0.045 at
+      θ1 = −14.3°, θ2 = 84.0°; selection by parameter and overload; front/hind and left/right mirror; range ≈ 75..150 N m.
+    tests: [model_torque_limits]
+  - id: SW-MODEL-012
+    statement: >-
+      jacobian_sigma_min returns the smallest singular value of the foot Jacobian, which vanishes at a stretched knee
+      and is positive at the stand, for the swing-leg singularity guard.
+    source: Paper Sec. 3.3 ("the lowest singular value of the foot Jacobian matrix is monitored").
+    verification: >-
+      test: ≤ 1e-8 at a straight knee, > 0.05 m/rad at the default pose, decreasing as the knee straightens; property:
+      ‖J v‖ ≥ σ_min for unit v, σ_min³ ≤ |det J|, attained by the smallest eigenvector of JᵀJ.
+    tests: [model_kinematics]
+  - id: SW-MODEL-013
+    statement: >-
+      HyqModel's constructor validates ModelParameters (finite numbers; positive masses; symmetric positive definite
+      inertias satisfying the triangle inequality; unit axes; lower < upper limits within [−π, π]; default pose within
+      the limits; positive efforts, velocities, lever geometry and F_max; known torque model; the planar leg structure
+      the closed-form IK needs) and throws std::invalid_argument whose message names the key and the value.
+    source: >-
+      Rationale: configuration-time contracts that speak (shared/STYLE.md); the controller and simulator trust a
+      constructed model.
+    verification: >-
+      test: 29 corrupted parameter sets are each rejected with a message containing the key and value.
+    tests: [model_parameters]
+  - id: SW-MODEL-014
+    statement: >-
+      Every HyqModel query (poses, FK, contact point, Jacobians, σ_min, IK, limits, CoM, composite inertia, gravity
+      vectors, torque limits, lever arms) is noexcept and allocates no memory.
+    source: >-
+      Rationale: they run in the 1 kHz control tick (paper Sec. 4.2.1: low-level loop at 1 kHz).
+    verification: >-
+      test: static_assert(noexcept) on each; AllocationGuard counts zero new/delete (and malloc/free where interposed)
+      over calls of all of them, with Eigen's no-malloc check on; the guard itself is shown to count an allocation.
+    tests: [model_allocation]
+  - id: SW-MODEL-015
+    statement: >-
+      ModelParameters::hyq() holds the sourced HyQ numbers (S1 URDF joint frames, inertias, limits, damping, foot
+      radius 0.02175 m, S1 yarf default pose, S2 lever geometry), each block commented with its source key; the module
+      reads no files at run time.
+    source: hyq_model.yaml and PROVENANCE.md (S1 @ f95d651, S2 V4.0).
+    verification: >-
+      test: joint origins, axes, foot joints, hip positions, inertias, limits, efforts, damping, friction, foot radius
+      and default pose equal the expanded values of hyq_model.yaml; inspection: source comments in
+      src/model/hyq_parameters.cpp.
+    tests: [model_reference]
+
+  # Requirements drafted by helper "cgal": exact-arithmetic cross-check of the QP solver against CGAL's exact
+  # rational QP solver (verification/qp/). IDs SW-VER-001..019.
+  - id: SW-VER-001
+    statement: >-
+      On random strictly convex problems with small integer or dyadic data (n = 2..6, m = 0..8; H = MᵀM + D with
+      integer M and positive integer diagonal D; integer C rows, some scaled by 2^-k; one-sided, two-sided, equality
+      and unconstrained rows; variable bounds sometimes; built around an integer feasible point, with some problems
+      infeasible by construction and some rows not anchored at that point), DenseSolver agrees with CGAL's exact QP
+      solver (CGAL::Gmpq): CGAL optimal ⇔ kSolved with |f − f*| ≤ 1e-9·max(1, |f*|) and ‖x − x*‖∞ ≤ 1e-9·(1 + ‖x*‖∞);
+      CGAL infeasible ⇔ kPrimalInfeasible with a Farkas certificate (y, z) that check_farkas accepts. Where the exact
+      solution shows the active set is unique (every tight inequality has a nonzero exact multiplier and the active
+      normals are linearly independent, decided in exact arithmetic), active_set() equals the exact active set
+      (indices and sides), active_count equals its size, and (y, z) agree with the exact multipliers to
+      1e-6·(1 + ‖(y*, z*)‖∞). As a check of the checker, check_farkas accepts CGAL's exact Farkas certificate of
+      every infeasible problem.
+    source: >-
+      issue 2 §3 (independent exact oracle for the QP solver); STYLE.md "Oracles beat examples" (CGAL's exact QP
+      as a second oracle)
+    verification: >-
+      test — verification_qp_cgal_exact, RapidCheck property qp_cgal/agrees_with_exact_rational_solver (seed
+      20261214, 2000 cases); the case qp_cgal/coverage_summary prints how many cases were optimal/infeasible and on
+      how many the active set was compared, and fails if no problem was infeasible by construction or the active
+      set was compared on fewer than half of the optimal ones
+    tests: [verification_qp_cgal_exact]
+  - id: SW-VER-002
+    statement: >-
+      Warm starts give the cold-start answer: on every problem of SW-VER-001, a second solve warm-started from the
+      cold solve's own active set, and a third warm-started from a random seed set through set_active_set()
+      (random constraints with existing sides, some of them inconsistent with the optimum or dependent, plus
+      indices beyond m + n), meet the same agreement with CGAL's exact answer as the cold solve.
+    source: >-
+      solver.hpp (Solver::solve: "With warm_start, start from the active set of the previous solve (or the one
+      given to set_active_set()); the answer equals a cold start's"; set_active_set: out-of-range entries are
+      ignored)
+    verification: >-
+      test — verification_qp_cgal_exact, same property as SW-VER-001 (three solves per generated problem)
+    tests: [verification_qp_cgal_exact]
+  - id: SW-VER-003
+    statement: >-
+      On every Maros–Mészáros problem of shared/qp/maros-meszaros with n ≤ 100 and m ≤ 600 (27 of the 28; KSIP is
+      left out for CGAL's run time), DenseSolver returns kSolved with an objective (without c0) within
+      1e-7·max(1, |f*|) of CGAL's exact optimum of the same double data.
+    source: >-
+      issue 2 §3; brief of helper "cgal" (Maros–Mészáros data are decimal, not rational-exact, so only the
+      objective is compared, at 1e-7); shared/qp/maros-meszaros/README.md
+    verification: >-
+      test — verification_qp_cgal_exact, case qp_cgal/maros_meszaros_small_objective (prints each problem's exact
+      and computed objective; fails if fewer than 20 problems were compared)
+    tests: [verification_qp_cgal_exact]
+
+  # Build structure (lead)
+  - id: SW-BUILD-003
+    statement: >-
+      Module dependencies point one way: qp and model depend on nothing of steepwalk; estimation and safety on model;
+      control on model and qp; gait on control; the C ABI composes the tick; the simulator uses model only. No core
+      module links CGAL, FCL, MuJoCo or the simulator; CGAL and FCL are linked in verification/ alone.
+    source: "issue 2 §1 (module graph); docs/architecture.md"
+    verification: "test: tests/spec/check_module_graph.py over the link properties CMake configured (module_graph.txt)"
+    tests: [build_module_graph]

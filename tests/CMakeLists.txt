@@ -8,6 +8,7 @@ endif()
 
 add_subdirectory(support)
 add_subdirectory(qp)
+add_subdirectory(cli)
 add_subdirectory(model)
 add_subdirectory(spec)
 add_subdirectory(install)

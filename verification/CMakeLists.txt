@@ -1,1 +1,12 @@
 # verification/: exact-arithmetic (CGAL) and collision (FCL) checks; the only place those libraries are linked.
+find_package(CGAL REQUIRED)
+
+# SW-VER-001..003: the QP solver against CGAL's exact rational QP solver — random small integer problems (cold and
+# warm starts) and the Maros–Mészáros problems with m <= 600. All CGAL code lives in this one translation unit
+# (its headers are slow to compile). ~1 s for the 2000 random cases, ~5-10 s for Maros–Mészáros (Release).
+steepwalk_add_test(verification_qp_cgal_exact
+  SOURCES qp/qp_cgal_exact_test.cpp
+  LIBS steepwalk::qp steepwalk_testing CGAL::CGAL
+  REQS SW-VER-001 SW-VER-002 SW-VER-003
+  LABELS verification
+  ENV "RC_PARAMS=seed=20261214 max_success=2000")

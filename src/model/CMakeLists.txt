@@ -1,1 +1,2 @@
-# steepwalk::model — HyQ kinematics, inertias, torque limits (being implemented)
+# steepwalk::model — HyQ kinematic tree, kinematics, IK, inertias, gravity and torque limits (Eigen only).
+steepwalk_add_module(model SOURCES hyq_model.cpp hyq_parameters.cpp DEPS Eigen3::Eigen)

@@ -1,2 +1,264 @@
-// placeholder: being implemented
-namespace steepwalk::qp {}
+// Optimality and infeasibility certificates (certificate.hpp). Everything here is computed from the problem data
+// and the candidate answer alone, with plain loops: solve() calls these on its real-time path, so they must not
+// allocate (no Eigen temporaries) and must not throw. Any non-finite input or wrong size gives +inf residuals.
+#include <steepwalk/qp/certificate.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace steepwalk::qp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Index = Eigen::Index;
+
+bool all_finite(const Eigen::Ref<const Eigen::MatrixXd>& a) noexcept {
+  for (Index j = 0; j < a.cols(); ++j) {
+    for (Index i = 0; i < a.rows(); ++i) {
+      if (!std::isfinite(a(i, j))) return false;
+    }
+  }
+  return true;
+}
+
+bool all_finite(const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+  for (Index i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v(i))) return false;
+  }
+  return true;
+}
+
+bool no_nan(const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+  for (Index i = 0; i < v.size(); ++i) {
+    if (std::isnan(v(i))) return false;
+  }
+  return true;
+}
+
+// Problem shapes agree with n = g.size(), m = C.rows(); an m = 0 problem may carry a 0×0 C.
+bool shapes_ok(const ProblemView& p) noexcept {
+  const Index n = p.n();
+  const Index m = p.m();
+  if (p.H.rows() != n || p.H.cols() != n) return false;
+  if (m > 0 && p.C.cols() != n) return false;
+  return p.lo.size() == m && p.hi.size() == m && p.xlo.size() == n && p.xhi.size() == n;
+}
+
+bool data_ok(const ProblemView& p) noexcept {
+  return shapes_ok(p) && all_finite(p.H) && all_finite(p.g) && all_finite(p.C) && no_nan(p.lo) && no_nan(p.hi) &&
+         no_nan(p.xlo) && no_nan(p.xhi);
+}
+
+double row_dot(const Eigen::Ref<const Eigen::MatrixXd>& a, Index i, const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+  double s = 0.0;
+  for (Index j = 0; j < v.size(); ++j) s += a(i, j) * v(j);
+  return s;
+}
+
+// Largest Euclidean row norm of C (the scale of one constraint normal).
+double max_row_norm(const Eigen::Ref<const Eigen::MatrixXd>& c) noexcept {
+  double best = 0.0;
+  for (Index i = 0; i < c.rows(); ++i) {
+    double s = 0.0;
+    for (Index j = 0; j < c.cols(); ++j) s += c(i, j) * c(i, j);
+    best = std::max(best, std::sqrt(s));
+  }
+  return best;
+}
+
+double finite_or_inf(double v) noexcept { return std::isnan(v) ? kInf : v; }
+
+// (A v)_i for every row i, handed to sink(i, value). Rows go in blocks of kBlock so that the inner loop runs down
+// contiguous columns of the column-major A; no scratch vector is needed (and nothing is allocated).
+template <class Sink>
+void for_each_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::VectorXd>& v,
+                      Sink&& sink) noexcept {
+  constexpr Index kBlock = 8;
+  const Index rows = a.rows(), cols = a.cols();
+  for (Index i0 = 0; i0 < rows; i0 += kBlock) {
+    const Index len = std::min(kBlock, rows - i0);
+    double acc[kBlock] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (Index j = 0; j < cols; ++j) {
+      const double vj = v(j);
+      const double* col = a.data() + j * a.outerStride() + i0;
+      for (Index r = 0; r < len; ++r) acc[r] += col[r] * vj;
+    }
+    for (Index r = 0; r < len; ++r) sink(i0 + r, acc[r]);
+  }
+}
+
+}  // namespace
+
+double KktResiduals::max() const noexcept {
+  const double a = std::max(stationarity, primal);
+  const double b = std::max(dual_sign, complementarity);
+  const double r = std::max(a, b);
+  if (std::isnan(stationarity) || std::isnan(primal) || std::isnan(dual_sign) || std::isnan(complementarity)) {
+    return kInf;
+  }
+  return r;
+}
+
+KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& x,
+                           const Eigen::Ref<const Eigen::VectorXd>& y, const Eigen::Ref<const Eigen::VectorXd>& z,
+                           double infinity) noexcept {
+  KktResiduals bad{kInf, kInf, kInf, kInf};
+  const Index n = p.n();
+  const Index m = p.m();
+  if (n == 0 || !shapes_ok(p) || x.size() != n || y.size() != m || z.size() != n) return bad;
+  if (!no_nan(p.lo) || !no_nan(p.hi) || !no_nan(p.xlo) || !no_nan(p.xhi)) return bad;
+  if (!all_finite(x) || !all_finite(y) || !all_finite(z)) return bad;
+  // H, g and C are not scanned separately (this runs on every solve): a non-finite entry makes some product
+  // below non-finite (inf·0 = NaN included), which `finite` records.
+  bool finite = true;
+  const auto present = [infinity](double b) { return std::abs(b) < infinity; };
+
+  // Stationarity H x + g + Cᵀy + z = 0, scaled by the largest of its terms.
+  double stat = 0.0, hx_norm = 0.0, cty_norm = 0.0, g_norm = 0.0, z_norm = 0.0;
+  for_each_product(p.H, x, [&](Index i, double hx) {
+    const double cty = m > 0 ? p.C.col(i).dot(y) : 0.0;
+    finite = finite && std::isfinite(hx) && std::isfinite(cty) && std::isfinite(p.g(i));
+    stat = std::max(stat, std::abs(hx + p.g(i) + cty + z(i)));
+    hx_norm = std::max(hx_norm, std::abs(hx));
+    cty_norm = std::max(cty_norm, std::abs(cty));
+    g_norm = std::max(g_norm, std::abs(p.g(i)));
+    z_norm = std::max(z_norm, std::abs(z(i)));
+  });
+
+  double x_norm = 0.0;
+  for (Index j = 0; j < n; ++j) x_norm = std::max(x_norm, std::abs(x(j)));
+  double yz_norm = z_norm;
+  for (Index k = 0; k < m; ++k) yz_norm = std::max(yz_norm, std::abs(y(k)));
+
+  // One pass over rows then bounds: (value, lo, hi, multiplier).
+  double cx_norm = 0.0, viol = 0.0, wrong = 0.0, comp = 0.0;
+  const auto visit = [&](double v, double lo, double hi, double mult) {
+    if (present(lo)) viol = std::max(viol, lo - v);
+    if (present(hi)) viol = std::max(viol, v - hi);
+    if (mult > 0.0) {
+      if (present(hi)) {
+        comp = std::max(comp, mult * std::abs(hi - v));
+      } else {
+        wrong = std::max(wrong, mult);
+        comp = kInf;
+      }
+    } else if (mult < 0.0) {
+      if (present(lo)) {
+        comp = std::max(comp, -mult * std::abs(v - lo));
+      } else {
+        wrong = std::max(wrong, -mult);
+        comp = kInf;
+      }
+    }
+  };
+  if (m > 0) {
+    for_each_product(p.C, x, [&](Index k, double cx) {
+      finite = finite && std::isfinite(cx);
+      cx_norm = std::max(cx_norm, std::abs(cx));
+      visit(cx, p.lo(k), p.hi(k), y(k));
+    });
+  }
+  for (Index j = 0; j < n; ++j) visit(x(j), p.xlo(j), p.xhi(j), z(j));
+  if (!finite) return bad;
+
+  const double primal_scale = 1.0 + std::max(cx_norm, x_norm);
+  KktResiduals r;
+  r.stationarity = finite_or_inf(stat / (1.0 + std::max({hx_norm, g_norm, cty_norm, z_norm})));
+  r.primal = finite_or_inf(viol / primal_scale);
+  r.dual_sign = finite_or_inf(wrong / (1.0 + yz_norm));
+  r.complementarity = finite_or_inf(comp / ((1.0 + yz_norm) * primal_scale));
+  return r;
+}
+
+FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& y,
+                         const Eigen::Ref<const Eigen::VectorXd>& z, double infinity, double tol) noexcept {
+  FarkasCheck bad{kInf, kInf, kInf, false};
+  const Index n = p.n();
+  const Index m = p.m();
+  if (n == 0 || !data_ok(p) || y.size() != m || z.size() != n || !all_finite(y) || !all_finite(z)) return bad;
+  const auto present = [infinity](double b) { return std::abs(b) < infinity; };
+
+  double yz_norm = 0.0;
+  for (Index k = 0; k < m; ++k) yz_norm = std::max(yz_norm, std::abs(y(k)));
+  for (Index j = 0; j < n; ++j) yz_norm = std::max(yz_norm, std::abs(z(j)));
+  if (!(yz_norm > 0.0)) return bad;  // the zero vector certifies nothing
+
+  double res = 0.0;
+  for (Index j = 0; j < n; ++j) {
+    double s = z(j);
+    for (Index k = 0; k < m; ++k) s += p.C(k, j) * y(k);
+    res = std::max(res, std::abs(s));
+  }
+
+  // Σ y⁺hi − y⁻lo: with y < 0 the term −y⁻·lo equals y·lo.
+  double sum = 0.0, wrong = 0.0, bound_norm = 0.0;
+  const auto visit = [&](double lo, double hi, double mult) {
+    if (present(lo)) bound_norm = std::max(bound_norm, std::abs(lo));
+    if (present(hi)) bound_norm = std::max(bound_norm, std::abs(hi));
+    if (mult > 0.0) {
+      if (present(hi)) {
+        sum += mult * hi;
+      } else {
+        wrong = std::max(wrong, mult);
+      }
+    } else if (mult < 0.0) {
+      if (present(lo)) {
+        sum += mult * lo;
+      } else {
+        wrong = std::max(wrong, -mult);
+      }
+    }
+  };
+  for (Index k = 0; k < m; ++k) visit(p.lo(k), p.hi(k), y(k));
+  for (Index j = 0; j < n; ++j) visit(p.xlo(j), p.xhi(j), z(j));
+
+  FarkasCheck r;
+  r.residual = finite_or_inf(res / (yz_norm * (1.0 + max_row_norm(p.C))));
+  r.gap = std::isnan(sum) ? kInf : sum / (yz_norm * (1.0 + bound_norm));
+  r.wrong_sign = finite_or_inf(wrong / yz_norm);
+  r.valid = r.residual <= tol && r.wrong_sign <= tol && r.gap < -tol;
+  return r;
+}
+
+RayCheck check_unbounded_ray(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& d, double infinity,
+                             double tol) noexcept {
+  RayCheck bad{kInf, kInf, kInf, false};
+  const Index n = p.n();
+  const Index m = p.m();
+  if (n == 0 || !data_ok(p) || d.size() != n || !all_finite(d)) return bad;
+  const auto present = [infinity](double b) { return std::abs(b) < infinity; };
+
+  double d_norm = 0.0;
+  for (Index j = 0; j < n; ++j) d_norm = std::max(d_norm, std::abs(d(j)));
+  if (!(d_norm > 0.0)) return bad;
+
+  double hd = 0.0, h_norm = 0.0, gd = 0.0, g_norm = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    double row_sum = 0.0;
+    for (Index j = 0; j < n; ++j) row_sum += std::abs(p.H(i, j));
+    h_norm = std::max(h_norm, row_sum);
+    hd = std::max(hd, std::abs(row_dot(p.H, i, d)));
+    gd += p.g(i) * d(i);
+    g_norm = std::max(g_norm, std::abs(p.g(i)));
+  }
+
+  // Recession cone: C_i d ≤ 0 where hi_i is finite, ≥ 0 where lo_i is finite.
+  double rec = 0.0;
+  const auto visit = [&](double v, double lo, double hi) {
+    if (present(hi)) rec = std::max(rec, v);
+    if (present(lo)) rec = std::max(rec, -v);
+  };
+  for (Index k = 0; k < m; ++k) visit(row_dot(p.C, k, d), p.lo(k), p.hi(k));
+  for (Index j = 0; j < n; ++j) visit(d(j), p.xlo(j), p.xhi(j));
+
+  RayCheck r;
+  r.curvature = finite_or_inf(hd / (d_norm * (1.0 + h_norm)));
+  r.descent = std::isnan(gd) ? kInf : gd / (d_norm * (1.0 + g_norm));
+  r.recession = finite_or_inf(rec / (d_norm * (1.0 + max_row_norm(p.C))));
+  r.valid = r.curvature <= tol && r.recession <= tol && r.descent < -tol;
+  return r;
+}
+
+}  // namespace steepwalk::qp

@@ -1,1 +1,47 @@
-# tests for steepwalk::qp
+# tests for steepwalk::qp — solver and certificate (helper "solver"); each ctest lists the requirement IDs
+# (spec/drafts/qp-solver.yaml) it is evidence for.
+steepwalk_add_test(qp_solver_unit
+  SOURCES test_solver_unit.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-001 SW-QP-002 SW-QP-003 SW-QP-004 SW-QP-005 SW-QP-006 SW-QP-007 SW-QP-010 SW-QP-013 SW-QP-014 SW-QP-015
+  LABELS qp unit
+  TIMEOUT 120)
+
+steepwalk_add_test(qp_solver_properties
+  SOURCES test_solver_properties.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-002 SW-QP-003 SW-QP-007 SW-QP-010 SW-QP-011
+  LABELS qp property
+  ENV "RC_PARAMS=seed=20261214 max_success=1000"
+  TIMEOUT 300)
+
+steepwalk_add_test(qp_solver_bad_input
+  SOURCES test_solver_bad_input.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-004 SW-QP-009
+  LABELS qp unit
+  TIMEOUT 120)
+
+# ---- begin: qp_file_unit (owned by helper "cli"; .qp reader/writer, src/qp/qp_file.cpp) ----
+steepwalk_add_test(qp_file_unit
+  SOURCES test_qp_file.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-050 SW-QP-051 SW-QP-052
+  LABELS qp unit
+  ENV "RC_PARAMS=seed=20261214 max_success=1000"
+  TIMEOUT 120)
+# ---- end: qp_file_unit ----
+
+steepwalk_add_test(qp_solver_no_alloc
+  SOURCES test_solver_no_alloc.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-008 SW-QP-010
+  LABELS qp unit realtime
+  TIMEOUT 120)
+
+steepwalk_add_test(qp_certificate_unit
+  SOURCES test_certificate_unit.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-002 SW-QP-003 SW-QP-006 SW-QP-012
+  LABELS qp unit
+  TIMEOUT 60)

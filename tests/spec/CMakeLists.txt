@@ -8,3 +8,9 @@ if(STEEPWALK_BUILD_VERIFICATION)
                    --ctest ${CMAKE_CTEST_COMMAND})
   steepwalk_test_properties(spec_traceability REQS SW-SPEC-001 LABELS spec)
 endif()
+
+# The module graph of docs/architecture.md: dependencies point one way; the core never links CGAL, FCL, MuJoCo or
+# the simulator.
+add_test(NAME build_module_graph
+         COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_module_graph.py ${PROJECT_BINARY_DIR}/module_graph.txt)
+steepwalk_test_properties(build_module_graph REQS SW-BUILD-003 LABELS spec)

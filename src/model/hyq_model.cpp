@@ -1,0 +1,481 @@
+#include "steepwalk/model/hyq_model.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace steepwalk::model {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr const char* kLinkNames[kJointsPerLeg] = {"hipassembly", "upperleg", "lowerleg"};
+constexpr const char* kJointNames[kJointsPerLeg] = {"HAA", "HFE", "KFE"};
+// Geometric tolerance for the leg-structure checks behind the closed-form IK (m, or unit-vector components).
+constexpr double kStructureTol = 1e-9;
+// Slack on |cos| ≤ 1 in the IK's law of cosines, so a target exactly on the workspace boundary is reachable.
+constexpr double kCosineSlack = 1e-12;
+
+Mat3 skew(const Vec3& v) noexcept {
+  Mat3 s;
+  s << 0.0, -v.z(), v.y(),  //
+      v.z(), 0.0, -v.x(),   //
+      -v.y(), v.x(), 0.0;
+  return s;
+}
+
+// Angle wrapped to [−π, π].
+double wrap_angle(double a) noexcept { return std::remainder(a, 2.0 * kPi); }
+
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
+
+Eigen::Vector2d rotate2(const Eigen::Vector2d& v, double angle) noexcept {
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+// Triangle side from two sides and the included angle, and the distance from the common vertex of a and b to the
+// third side (the lever arm of a cylinder along that side): S2 p.7, l = a·sin(acos((a² + c² − b²)/(2ac))).
+double lever_arm(double a, double b, double included_angle) noexcept {
+  const double c = std::sqrt(std::max(0.0, a * a + b * b - 2.0 * a * b * std::cos(included_angle)));
+  if (c <= 0.0) return 0.0;
+  const double cos_ac = std::clamp((a * a + c * c - b * b) / (2.0 * a * c), -1.0, 1.0);
+  return a * std::sin(std::acos(cos_ac));
+}
+
+// ---- configuration-time validation: every failure names the key and the value ----
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+// Concatenates string-like parts into one string (one allocation pattern, configuration time only).
+template <typename... Parts>
+std::string cat(const Parts&... parts) {
+  std::string s;
+  (s.append(parts), ...);
+  return s;
+}
+
+[[noreturn]] void fail(const std::string& key, const std::string& what) {
+  throw std::invalid_argument(cat("HyqModel: ", key, " ", what));
+}
+
+void check_finite(const std::string& key, double v) {
+  if (!std::isfinite(v)) fail(key, cat("= ", number(v), " is not finite"));
+}
+void check_positive(const std::string& key, double v) {
+  check_finite(key, v);
+  if (!(v > 0.0)) fail(key, cat("= ", number(v), " must be > 0"));
+}
+void check_nonnegative(const std::string& key, double v) {
+  check_finite(key, v);
+  if (!(v >= 0.0)) fail(key, cat("= ", number(v), " must be >= 0"));
+}
+void check_finite(const std::string& key, const Vec3& v) {
+  for (int i = 0; i < 3; ++i) check_finite(cat(key, "[", std::to_string(i), "]"), v[i]);
+}
+void check_unit(const std::string& key, const Vec3& v) {
+  check_finite(key, v);
+  if (std::abs(v.norm() - 1.0) > kStructureTol)
+    fail(key, cat("has norm ", number(v.norm()), ", must be a unit vector"));
+}
+
+void check_inertia(const std::string& key, const RigidBodyInertia& b) {
+  check_positive(cat(key, ".mass"), b.mass);
+  check_finite(cat(key, ".com"), b.com);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      check_finite(cat(key, ".inertia_com(", std::to_string(i), ",", std::to_string(j), ")"), b.inertia_com(i, j));
+    }
+  }
+  const std::string ikey = cat(key, ".inertia_com");
+  const Mat3& inertia = b.inertia_com;
+  const double scale = std::max(1.0, inertia.cwiseAbs().maxCoeff());
+  if ((inertia - inertia.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) fail(ikey, "is not symmetric");
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
+  const Vec3& lambda = eig.eigenvalues();  // ascending
+  if (!(lambda[0] > 0.0)) {
+    fail(ikey, cat("is not positive definite (smallest eigenvalue ", number(lambda[0]), ")"));
+  }
+  // Principal moments of a real mass distribution satisfy I1 + I2 ≥ I3.
+  if (lambda[0] + lambda[1] < lambda[2] * (1.0 - 1e-9)) {
+    fail(ikey, cat("violates the triangle inequality (principal moments ", number(lambda[0]), ", ", number(lambda[1]),
+                   ", ", number(lambda[2]), ")"));
+  }
+}
+
+void validate_leg(const LegParameters& lp, const std::string& k) {
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    const std::string jn = cat(".", kJointNames[j]);
+    check_finite(cat(k, ".joint_origin", jn, ".xyz"), lp.joint_origin[j].xyz);
+    check_finite(cat(k, ".joint_origin", jn, ".rpy"), lp.joint_origin[j].rpy);
+    check_unit(cat(k, ".joint_axis", jn), lp.joint_axis[j]);
+    check_inertia(cat(k, ".link_inertia.", kLinkNames[j]), lp.link_inertia[j]);
+    const double lo = lp.position_lower[j];
+    const double hi = lp.position_upper[j];
+    check_finite(cat(k, ".position_lower", jn), lo);
+    check_finite(cat(k, ".position_upper", jn), hi);
+    if (!(lo < hi)) {
+      fail(cat(k, ".position_lower", jn), cat("= ", number(lo), " must be < position_upper", jn, " = ", number(hi)));
+    }
+    if (lo < -kPi || hi > kPi) {
+      fail(cat(k, ".position", jn), cat("range [", number(lo), ", ", number(hi), "] must lie within [-pi, pi]"));
+    }
+    check_positive(cat(k, ".effort_limit_Nm", jn), lp.effort_limit_Nm[j]);
+    check_positive(cat(k, ".velocity_limit", jn), lp.velocity_limit[j]);
+    check_nonnegative(cat(k, ".damping", jn), lp.damping[j]);
+    check_nonnegative(cat(k, ".friction_Nm", jn), lp.friction_Nm[j]);
+  }
+  check_finite(cat(k, ".foot_origin.xyz"), lp.foot_origin.xyz);
+  check_finite(cat(k, ".foot_origin.rpy"), lp.foot_origin.rpy);
+  if (lp.lever_theta_sign != 1.0 && lp.lever_theta_sign != -1.0) {
+    fail(cat(k, ".lever_theta_sign"), cat("= ", number(lp.lever_theta_sign), " must be +1 or -1"));
+  }
+}
+
+void validate(const ModelParameters& p) {
+  check_inertia("trunk", p.trunk);
+  for (Leg leg : kAllLegs) validate_leg(p.legs[static_cast<int>(leg)], cat("legs.", leg_name(leg)));
+  check_nonnegative("foot_radius", p.foot_radius);
+  const LeverGeometry& g = p.lever;
+  check_positive("lever.d11", g.d11);
+  check_nonnegative("lever.d12", g.d12);
+  check_nonnegative("lever.d13", g.d13);
+  check_positive("lever.b1", g.b1);
+  check_positive("lever.d21", g.d21);
+  check_nonnegative("lever.d22", g.d22);
+  check_positive("lever.b2", g.b2);
+  check_finite("lever.eps22", g.eps22);
+  if (p.torque_limit_model != TorqueLimitModel::kUrdfConstant && p.torque_limit_model != TorqueLimitModel::kLeverArm) {
+    fail("torque_limit_model",
+         cat("= ", std::to_string(static_cast<int>(p.torque_limit_model)), " is not a known model"));
+  }
+  check_positive("cylinder_force_max_N", p.cylinder_force_max_N);
+  for (int i = 0; i < kNumJoints; ++i) {
+    const std::string key = cat("default_pose[", std::to_string(i), "]");
+    const double q = p.default_pose[i];
+    check_finite(key, q);
+    const LegParameters& lp = p.legs[i / kJointsPerLeg];
+    const int j = i % kJointsPerLeg;
+    if (q < lp.position_lower[j] || q > lp.position_upper[j]) {
+      fail(key, cat("= ", number(q), " is outside the joint limits [", number(lp.position_lower[j]), ", ",
+                    number(lp.position_upper[j]), "]"));
+    }
+  }
+}
+
+}  // namespace
+
+const char* leg_name(Leg leg) noexcept {
+  switch (leg) {
+    case Leg::kLF:
+      return "LF";
+    case Leg::kRF:
+      return "RF";
+    case Leg::kLH:
+      return "LH";
+    case Leg::kRH:
+      return "RH";
+  }
+  return "?";
+}
+
+Mat3 rotation_from_rpy(const Vec3& rpy) noexcept {
+  return rotation_about_axis(Vec3::UnitZ(), rpy.z()) * rotation_about_axis(Vec3::UnitY(), rpy.y()) *
+         rotation_about_axis(Vec3::UnitX(), rpy.x());
+}
+
+Mat3 rotation_about_axis(const Vec3& axis, double angle) noexcept {
+  const Mat3 k = skew(axis);
+  return Mat3::Identity() + std::sin(angle) * k + (1.0 - std::cos(angle)) * (k * k);
+}
+
+HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
+  validate(params_);
+
+  bodies_[0].inertia = params_.trunk;
+  total_mass_ = params_.trunk.mass;
+  for (Leg leg : kAllLegs) {
+    const LegParameters& lp = params_.legs[static_cast<int>(leg)];
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      Body& b = bodies_[body_index(leg, j)];
+      b.parent = j == 0 ? 0 : body_index(leg, j - 1);
+      b.joint = joint_index(leg, j);
+      b.R_parent_joint = rotation_from_rpy(lp.joint_origin[j].rpy);
+      b.p_parent_joint = lp.joint_origin[j].xyz;
+      b.axis_joint = lp.joint_axis[j];
+      b.inertia = lp.link_inertia[j];
+      total_mass_ += b.inertia.mass;
+    }
+  }
+
+  // Leg geometry at q = 0 for the closed-form IK, and the structure it assumes: HFE axis ⟂ HAA axis, KFE axis ∥
+  // HFE axis, and the whole leg in the plane through the HAA axis normal to the HFE axis (HyQ: S2 p.2-6).
+  for (Leg leg : kAllLegs) {
+    const std::string k = cat("legs.", leg_name(leg));
+    LegFrames f;
+    leg_frames(leg, Vec3::Zero(), f);
+    const Vec3 foot = f.p[2] + f.R[2] * foot_offset(leg);
+    IkGeometry& g = ik_[static_cast<int>(leg)];
+    g.hip_B = f.p[0];
+    g.e_a = f.axis_B[0];
+    const Vec3 u = f.axis_B[1];
+    if (std::abs(g.e_a.dot(u)) > kStructureTol) {
+      fail(cat(k, ".joint_axis"),
+           cat("HFE must be perpendicular to HAA for the closed-form IK (cos = ", number(g.e_a.dot(u)), ")"));
+    }
+    if (f.axis_B[2].cross(u).norm() > kStructureTol) {
+      fail(cat(k, ".joint_axis"), "KFE must be parallel to HFE for the closed-form IK");
+    }
+    g.kfe_sign = f.axis_B[2].dot(u) > 0.0 ? 1.0 : -1.0;
+    g.e_n = g.e_a.cross(u);
+    const Vec3 hfe = f.p[1] - g.hip_B;
+    const Vec3 upper = f.p[2] - f.p[1];
+    const Vec3 lower = foot - f.p[2];
+    const std::array<const char*, 3> names{"HAA->HFE", "HFE->KFE", "KFE->foot"};
+    const std::array<const Vec3*, 3> offsets{&hfe, &upper, &lower};
+    for (int i = 0; i < 3; ++i) {
+      if (std::abs(offsets[i]->dot(u)) > kStructureTol) {
+        fail(k, cat("offset ", names[i], " has a component ", number(offsets[i]->dot(u)),
+                    " m along the HFE axis; the closed-form IK needs a planar leg"));
+      }
+    }
+    g.hfe_a = hfe.dot(g.e_a);
+    g.hfe_n = hfe.dot(g.e_n);
+    g.upper = {upper.dot(g.e_n), upper.dot(g.e_a)};
+    g.lower = {lower.dot(g.e_n), lower.dot(g.e_a)};
+    if (g.upper.norm() < kStructureTol || g.lower.norm() < kStructureTol)
+      fail(k, "has a zero-length upper or lower leg");
+  }
+}
+
+Vec3 HyqModel::foot_offset(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].foot_origin.xyz; }
+
+void HyqModel::leg_frames(Leg leg, const Vec3& q_leg, LegFrames& f) const noexcept {
+  Mat3 R_prev = Mat3::Identity();  // the trunk frame is B
+  Vec3 p_prev = Vec3::Zero();
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    const Body& b = bodies_[body_index(leg, j)];
+    f.p[j] = p_prev + R_prev * b.p_parent_joint;
+    const Mat3 R_joint = R_prev * b.R_parent_joint;
+    f.axis_B[j] = R_joint * b.axis_joint;
+    f.R[j] = R_joint * rotation_about_axis(b.axis_joint, q_leg[j]);
+    R_prev = f.R[j];
+    p_prev = f.p[j];
+  }
+}
+
+void HyqModel::body_poses(const JointVector& q, std::array<Mat3, kNumBodies>& R_B,
+                          std::array<Vec3, kNumBodies>& p_B) const noexcept {
+  R_B[0].setIdentity();
+  p_B[0].setZero();
+  // Bodies are stored parents first.
+  for (int i = 1; i < kNumBodies; ++i) {
+    const Body& b = bodies_[i];
+    const Mat3& R_parent = R_B[b.parent];
+    p_B[i] = p_B[b.parent] + R_parent * b.p_parent_joint;
+    R_B[i] = R_parent * b.R_parent_joint * rotation_about_axis(b.axis_joint, q[b.joint]);
+  }
+}
+
+Vec3 HyqModel::foot_position(Leg leg, const Vec3& q_leg) const noexcept {
+  LegFrames f;
+  leg_frames(leg, q_leg, f);
+  return f.p[2] + f.R[2] * foot_offset(leg);
+}
+
+Vec3 HyqModel::contact_point(Leg leg, const Vec3& q_leg, const Vec3& normal_B) const noexcept {
+  return foot_position(leg, q_leg) - params_.foot_radius * normal_B;
+}
+
+Mat3 HyqModel::foot_jacobian(Leg leg, const Vec3& q_leg) const noexcept {
+  LegFrames f;
+  leg_frames(leg, q_leg, f);
+  const Vec3 foot = f.p[2] + f.R[2] * foot_offset(leg);
+  Mat3 J;
+  for (int j = 0; j < kJointsPerLeg; ++j) J.col(j) = f.axis_B[j].cross(foot - f.p[j]);
+  return J;
+}
+
+double HyqModel::jacobian_sigma_min(Leg leg, const Vec3& q_leg) const noexcept {
+  // σ_min² is the smallest eigenvalue of JᵀJ (the 3×3 symmetric QR iteration; JacobiSVD trips g++ 12's
+  // -Wmaybe-uninitialized inside Eigen).
+  const Mat3 J = foot_jacobian(leg, q_leg);
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(J.transpose() * J, Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(0.0, eig.eigenvalues()[0]));  // ascending order
+}
+
+HyqModel::IkStatus HyqModel::inverse_kinematics(Leg leg, const Vec3& foot_B, Vec3& q_leg) const noexcept {
+  if (!foot_B.allFinite()) return IkStatus::kInvalidInput;
+  const IkGeometry& g = ik_[static_cast<int>(leg)];
+  const Vec3 lo = joint_lower(leg);
+  const Vec3 hi = joint_upper(leg);
+  const Vec3 mid = 0.5 * (lo + hi);
+
+  // HAA: the leg plane contains the HAA axis, so HAA turns e_n onto the foot's component normal to that axis. Of
+  // the two solutions (foot on the +e_n or −e_n side) keep the one nearer the middle of the HAA range.
+  const Vec3 d = foot_B - g.hip_B;
+  const double x_a = d.dot(g.e_a);
+  const Vec3 d_perp = d - x_a * g.e_a;
+  const double rho = d_perp.norm();
+  const double psi = rho > 0.0 ? std::atan2(d_perp.dot(g.e_a.cross(g.e_n)), d_perp.dot(g.e_n)) : 0.0;
+  double q0 = wrap_angle(psi);
+  double w = rho;
+  const double q0_flipped = wrap_angle(psi + kPi);
+  if (std::abs(wrap_angle(q0_flipped - mid[0])) < std::abs(wrap_angle(q0 - mid[0]))) {
+    q0 = q0_flipped;
+    w = -rho;
+  }
+
+  // HFE/KFE: planar two-link problem in (e_n(q0), e_a) coordinates; rotation about the HFE axis by θ maps
+  // e_n → cos θ e_n + sin θ e_a. Target relative to the HFE origin:
+  const Eigen::Vector2d target(w - g.hfe_n, x_a - g.hfe_a);
+  const double l1 = g.upper.norm();
+  const double l2 = g.lower.norm();
+  double c = (target.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
+  if (c > 1.0 + kCosineSlack || c < -1.0 - kCosineSlack) return IkStatus::kUnreachable;
+  c = std::clamp(c, -1.0, 1.0);
+  // Relative angle φ of the lower leg to the upper leg satisfies cos(φ + β) = c, β = their angle at q = 0; the
+  // knee branch is the one nearer the middle of the KFE range (front knees backward, hind knees forward).
+  const double beta = std::atan2(cross2(g.upper, g.lower), g.upper.dot(g.lower));
+  const double knee = std::acos(c);
+  double q2 = wrap_angle(g.kfe_sign * (knee - beta));
+  const double q2_other = wrap_angle(g.kfe_sign * (-knee - beta));
+  if (std::abs(wrap_angle(q2_other - mid[2])) < std::abs(wrap_angle(q2 - mid[2]))) q2 = q2_other;
+  const Eigen::Vector2d v = g.upper + rotate2(g.lower, g.kfe_sign * q2);
+  const double q1 = std::atan2(cross2(v, target), v.dot(target));
+
+  q_leg = Vec3(q0, q1, q2);
+  return within_joint_limits(leg, q_leg) ? IkStatus::kOk : IkStatus::kOutsideJointLimits;
+}
+
+bool HyqModel::within_joint_limits(Leg leg, const Vec3& q_leg) const noexcept {
+  const LegParameters& lp = params_.legs[static_cast<int>(leg)];
+  for (int j = 0; j < kJointsPerLeg; ++j)
+    if (!(q_leg[j] >= lp.position_lower[j] && q_leg[j] <= lp.position_upper[j])) return false;
+  return true;
+}
+
+Vec3 HyqModel::joint_lower(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].position_lower; }
+Vec3 HyqModel::joint_upper(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].position_upper; }
+Vec3 HyqModel::hip_position(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].joint_origin[0].xyz; }
+
+Vec3 HyqModel::com(const JointVector& q) const noexcept {
+  std::array<Mat3, kNumBodies> R;
+  std::array<Vec3, kNumBodies> p;
+  body_poses(q, R, p);
+  Vec3 moment = Vec3::Zero();
+  for (int i = 0; i < kNumBodies; ++i) moment += bodies_[i].inertia.mass * (p[i] + R[i] * bodies_[i].inertia.com);
+  return moment / total_mass_;
+}
+
+Mat3 HyqModel::composite_inertia(const JointVector& q) const noexcept {
+  std::array<Mat3, kNumBodies> R;
+  std::array<Vec3, kNumBodies> p;
+  body_poses(q, R, p);
+  std::array<Vec3, kNumBodies> c;
+  Vec3 moment = Vec3::Zero();
+  for (int i = 0; i < kNumBodies; ++i) {
+    c[i] = p[i] + R[i] * bodies_[i].inertia.com;
+    moment += bodies_[i].inertia.mass * c[i];
+  }
+  const Vec3 com_B = moment / total_mass_;
+  Mat3 inertia = Mat3::Zero();
+  for (int i = 0; i < kNumBodies; ++i) {
+    const RigidBodyInertia& b = bodies_[i].inertia;
+    const Vec3 r = c[i] - com_B;
+    // Rotated body inertia plus the parallel-axis (Steiner) term.
+    inertia +=
+        R[i] * b.inertia_com * R[i].transpose() + b.mass * (r.squaredNorm() * Mat3::Identity() - r * r.transpose());
+  }
+  return inertia;
+}
+
+Vec3 HyqModel::leg_gravity_torques(Leg leg, const Vec3& q_leg, const Vec3& gravity_B) const noexcept {
+  LegFrames f;
+  leg_frames(leg, q_leg, f);
+  // V = −Σ m_k gᵀ c_k and ∂c_k/∂q_j = a_j × (c_k − o_j) for the links k at or after joint j, so
+  // ∂V/∂q_j = −gᵀ (a_j × s_j) with s_j = Σ_k m_k (c_k − o_j).
+  std::array<Vec3, kJointsPerLeg> mc;  // m_k c_k
+  std::array<double, kJointsPerLeg> m{};
+  for (int k = 0; k < kJointsPerLeg; ++k) {
+    const RigidBodyInertia& b = bodies_[body_index(leg, k)].inertia;
+    m[k] = b.mass;
+    mc[k] = b.mass * (f.p[k] + f.R[k] * b.com);
+  }
+  Vec3 tau;
+  Vec3 sum_mc = Vec3::Zero();
+  double sum_m = 0.0;
+  for (int j = kJointsPerLeg - 1; j >= 0; --j) {
+    sum_mc += mc[j];
+    sum_m += m[j];
+    const Vec3 s = sum_mc - sum_m * f.p[j];
+    tau[j] = -gravity_B.dot(f.axis_B[j].cross(s));
+  }
+  return tau;
+}
+
+GeneralizedVector HyqModel::generalized_gravity(const JointVector& q, const Mat3& R_WB,
+                                                const Vec3& gravity_W) const noexcept {
+  GeneralizedVector g;
+  // V = −Σ m_k g_Wᵀ (p_WB + R_WB c_k): ∂V/∂p_WB = −M g_W; a rotation δθ (W) moves c_k by δθ × R_WB c_k, so
+  // ∂V/∂θ = −M (R_WB com_B) × g_W.
+  g.segment<3>(0) = -total_mass_ * gravity_W;
+  g.segment<3>(3) = -total_mass_ * (R_WB * com(q)).cross(gravity_W);
+  const Vec3 gravity_B = R_WB.transpose() * gravity_W;
+  for (Leg leg : kAllLegs)
+    g.segment<3>(6 + joint_index(leg, 0)) = leg_gravity_torques(leg, leg_joints(q, leg), gravity_B);
+  return g;
+}
+
+ContactJacobian HyqModel::contact_jacobian(Leg leg, const JointVector& q, const Mat3& R_WB,
+                                           const Vec3& normal_W) const noexcept {
+  const Vec3 q_leg = leg_joints(q, leg);
+  LegFrames f;
+  leg_frames(leg, q_leg, f);
+  const Vec3 normal_B = R_WB.transpose() * normal_W;
+  const Vec3 contact_B = f.p[2] + f.R[2] * foot_offset(leg) - params_.foot_radius * normal_B;
+  ContactJacobian J = ContactJacobian::Zero();
+  J.block<3, 3>(0, 0).setIdentity();
+  J.block<3, 3>(0, 3) = -skew(R_WB * contact_B);  // ω × r = −[r]× ω
+  for (int j = 0; j < kJointsPerLeg; ++j) J.col(6 + joint_index(leg, j)) = R_WB * f.axis_B[j].cross(contact_B - f.p[j]);
+  return J;
+}
+
+Vec3 HyqModel::torque_limits(Leg leg, const Vec3& q_leg) const noexcept {
+  return torque_limits(leg, q_leg, params_.torque_limit_model);
+}
+
+Vec3 HyqModel::torque_limits(Leg leg, const Vec3& q_leg, TorqueLimitModel model) const noexcept {
+  const LegParameters& lp = params_.legs[static_cast<int>(leg)];
+  if (model != TorqueLimitModel::kLeverArm) return lp.effort_limit_Nm;
+  // HAA is a rotary vane motor: its URDF constant stays. HFE/KFE: τ_max = F_max · l(θ), θ = ±q (RH convention).
+  const double s = lp.lever_theta_sign;
+  return Vec3(lp.effort_limit_Nm[0], params_.cylinder_force_max_N * hfe_lever_arm(s * q_leg[1], params_.lever),
+              params_.cylinder_force_max_N * kfe_lever_arm(s * q_leg[2], params_.lever));
+}
+
+double HyqModel::hfe_lever_arm(double theta1, const LeverGeometry& g) noexcept {
+  // S2 p.7: a1 = |(d11, d13 − d12)|, ε11 = atan((d13 − d12)/d11), included angle π/2 + θ1 + ε11.
+  const double a1 = std::hypot(g.d11, g.d13 - g.d12);
+  const double eps11 = std::atan2(g.d13 - g.d12, g.d11);
+  return lever_arm(a1, g.b1, kPi / 2.0 + theta1 + eps11);
+}
+
+double HyqModel::kfe_lever_arm(double theta2, const LeverGeometry& g) noexcept {
+  // S2 p.7: a2 = |(d21, d22)|, ε21 = atan(d22/d21), included angle π − θ2 − ε21 − ε22.
+  const double a2 = std::hypot(g.d21, g.d22);
+  const double eps21 = std::atan2(g.d22, g.d21);
+  return lever_arm(a2, g.b2, kPi - theta2 - eps21 - g.eps22);
+}
+
+}  // namespace steepwalk::model

@@ -1,0 +1,153 @@
+// The certificates must catch wrong answers: a perturbed optimum, wrong-sign multipliers, a non-certificate; and
+// they return +inf (never NaN) on non-finite input or wrong sizes. Exact answers below are derived by hand.
+#define BOOST_TEST_MODULE qp_certificate_unit
+#define BOOST_TEST_DYN_LINK
+#include <boost/test/unit_test.hpp>
+
+#include <steepwalk/qp/certificate.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace qp = steepwalk::qp;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// min ½‖x‖² − 2x0 − 2x1 s.t. x0 + x1 ≤ 1 (row), x0 ≥ 0, x1 ≥ −5 (bounds).
+// Optimum x = (½, ½), y = 1.5 (row at its upper bound), z = 0: x − (2, 2) + 1.5·(1, 1) = 0.
+struct Example {
+  MatrixXd H = MatrixXd::Identity(2, 2);
+  VectorXd g = VectorXd::Constant(2, -2.0);
+  MatrixXd C = MatrixXd::Ones(1, 2);
+  VectorXd lo = VectorXd::Constant(1, -kInf);
+  VectorXd hi = VectorXd::Constant(1, 1.0);
+  VectorXd xlo = (VectorXd(2) << 0.0, -5.0).finished();
+  VectorXd xhi = VectorXd::Constant(2, kInf);
+  VectorXd x = VectorXd::Constant(2, 0.5);
+  VectorXd y = VectorXd::Constant(1, 1.5);
+  VectorXd z = VectorXd::Zero(2);
+  [[nodiscard]] qp::ProblemView view() const { return {H, g, C, lo, hi, xlo, xhi}; }
+};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(exact_optimum_passes) {
+  const Example e;
+  const qp::KktResiduals k = qp::kkt_residuals(e.view(), e.x, e.y, e.z);
+  BOOST_TEST(k.max() == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(perturbed_optimum_fails) {
+  const Example e;
+  // Moving along the active row keeps feasibility and complementarity but breaks stationarity.
+  VectorXd x = e.x;
+  x(0) += 1e-6;
+  x(1) -= 1e-6;
+  qp::KktResiduals k = qp::kkt_residuals(e.view(), x, e.y, e.z);
+  BOOST_TEST(k.stationarity > 1e-7);
+  BOOST_TEST(k.primal == 0.0);
+  // Moving out of the feasible set: primal residual = violation / (1 + max(‖Cx‖, ‖x‖)).
+  x = e.x + VectorXd::Constant(2, 1e-3);
+  k = qp::kkt_residuals(e.view(), x, e.y, e.z);
+  BOOST_TEST(std::abs(k.primal - 2e-3 / (1.0 + 1.002)) < 1e-15);
+  BOOST_TEST(k.max() > 1e-9);
+  // Inside the set with the row multiplier kept: complementarity is violated.
+  x = e.x - VectorXd::Constant(2, 0.1);
+  k = qp::kkt_residuals(e.view(), x, e.y, e.z);
+  BOOST_TEST(k.complementarity > 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(wrong_sign_multipliers_fail) {
+  Example e;
+  // The row has no lower bound: a negative y is wrong-signed.
+  VectorXd y = -e.y;
+  qp::KktResiduals k = qp::kkt_residuals(e.view(), e.x, y, e.z);
+  BOOST_TEST(k.dual_sign == 1.5 / 2.5);
+  BOOST_TEST(k.complementarity == kInf);
+  // x0 has no upper bound: z0 > 0 is wrong-signed even if stationarity is restored by hand.
+  VectorXd z = VectorXd::Zero(2);
+  z(0) = 1.0;
+  e.g(0) = -3.0;
+  k = qp::kkt_residuals(e.view(), e.x, e.y, z);
+  BOOST_TEST(k.stationarity < 1e-15);
+  BOOST_TEST(k.dual_sign > 0.1);
+}
+
+BOOST_AUTO_TEST_CASE(non_finite_or_missized_input_gives_inf) {
+  const Example e;
+  VectorXd x = e.x;
+  x(1) = kNan;
+  qp::KktResiduals k = qp::kkt_residuals(e.view(), x, e.y, e.z);
+  BOOST_TEST(k.max() == kInf);
+  BOOST_TEST(!std::isnan(k.stationarity));
+  k = qp::kkt_residuals(e.view(), e.x.head(1), e.y, e.z);
+  BOOST_TEST(k.max() == kInf);
+  Example bad;
+  bad.H(0, 1) = kInf;
+  BOOST_TEST(qp::kkt_residuals(bad.view(), bad.x, bad.y, bad.z).max() == kInf);
+  BOOST_TEST(!qp::check_farkas(bad.view(), bad.y, bad.z).valid);
+  BOOST_TEST(qp::check_farkas(bad.view(), bad.y, bad.z).residual == kInf);
+  VectorXd d = VectorXd::Constant(2, kNan);
+  const qp::RayCheck rc = qp::check_unbounded_ray(e.view(), d);
+  BOOST_TEST(!rc.valid);
+  BOOST_TEST(rc.curvature == kInf);
+  const qp::KktResiduals with_nan{kNan, 0.0, 0.0, 0.0};
+  BOOST_TEST(with_nan.max() == kInf);
+}
+
+// x ≥ 1 (bound) with x ≤ 0 (row): y = 1 on hi = 0, z = −1 on xlo = 1 → Cᵀy + z = 0, bound sum 0 − 1 < 0.
+BOOST_AUTO_TEST_CASE(farkas_accepts_a_certificate_and_rejects_others) {
+  const MatrixXd H = MatrixXd::Identity(1, 1), C = MatrixXd::Ones(1, 1);
+  const VectorXd g = VectorXd::Zero(1), lo = VectorXd::Constant(1, -kInf), hi = VectorXd::Zero(1);
+  const VectorXd xlo = VectorXd::Ones(1), xhi = VectorXd::Constant(1, kInf);
+  const qp::ProblemView p{H, g, C, lo, hi, xlo, xhi};
+  VectorXd y = VectorXd::Ones(1), z = -VectorXd::Ones(1);
+  qp::FarkasCheck fc = qp::check_farkas(p, y, z);
+  BOOST_TEST(fc.valid);
+  BOOST_TEST(fc.residual == 0.0);
+  BOOST_TEST(fc.gap == -1.0 / 2.0);  // −1 / (‖(y,z)‖ (1 + max |finite bound| = 1))
+  // Cᵀy + z ≠ 0.
+  z(0) = -0.5;
+  BOOST_TEST(!qp::check_farkas(p, y, z).valid);
+  // Multiplier on an absent bound (y < 0 needs a finite lo).
+  y(0) = -1.0;
+  z(0) = 1.0;
+  fc = qp::check_farkas(p, y, z);
+  BOOST_TEST(!fc.valid);
+  BOOST_TEST(fc.wrong_sign == 1.0);
+  // The zero vector certifies nothing.
+  BOOST_TEST(!qp::check_farkas(p, VectorXd::Zero(1), VectorXd::Zero(1)).valid);
+  // With a feasible problem (x ≤ 2) the same multipliers give a positive gap: rejected.
+  const VectorXd hi2 = VectorXd::Constant(1, 2.0);
+  const qp::ProblemView feasible{H, g, C, lo, hi2, xlo, xhi};
+  fc = qp::check_farkas(feasible, VectorXd::Ones(1), -VectorXd::Ones(1));
+  BOOST_TEST(!fc.valid);
+  BOOST_TEST(fc.gap > 0.0);
+}
+
+// min ½x0² − x1 with x1 ≥ 0, x0 − x1 ≤ 3: d = (0, 1) is a ray; (1, 1) curves, (0, −1) ascends and leaves x1 ≥ 0.
+BOOST_AUTO_TEST_CASE(ray_check) {
+  MatrixXd H = MatrixXd::Zero(2, 2);
+  H(0, 0) = 1.0;
+  const VectorXd g = (VectorXd(2) << 0.0, -1.0).finished();
+  const MatrixXd C = (MatrixXd(1, 2) << 1.0, -1.0).finished();
+  const VectorXd lo = VectorXd::Constant(1, -kInf), hi = VectorXd::Constant(1, 3.0);
+  const VectorXd xlo = (VectorXd(2) << -kInf, 0.0).finished(), xhi = VectorXd::Constant(2, kInf);
+  const qp::ProblemView p{H, g, C, lo, hi, xlo, xhi};
+  qp::RayCheck rc = qp::check_unbounded_ray(p, (VectorXd(2) << 0.0, 1.0).finished());
+  BOOST_TEST(rc.valid);
+  BOOST_TEST(rc.descent == -0.5);
+  rc = qp::check_unbounded_ray(p, (VectorXd(2) << 1.0, 1.0).finished());
+  BOOST_TEST(!rc.valid);
+  BOOST_TEST(rc.curvature > 0.1);
+  rc = qp::check_unbounded_ray(p, (VectorXd(2) << 0.0, -1.0).finished());
+  BOOST_TEST(!rc.valid);
+  BOOST_TEST(rc.descent > 0.0);
+  BOOST_TEST(rc.recession > 0.1);
+  BOOST_TEST(!qp::check_unbounded_ray(p, VectorXd::Zero(2)).valid);
+}
