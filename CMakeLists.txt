@@ -41,6 +41,7 @@ if(STEEPWALK_COVERAGE)
 endif()
 
 add_subdirectory(src)
+add_subdirectory(sim)
 
 if(STEEPWALK_BUILD_TESTS)
   enable_testing()

@@ -6,3 +6,15 @@
 add_executable(bench_llt_floor llt_floor.cpp)
 target_link_libraries(bench_llt_floor PRIVATE steepwalk::qp)
 steepwalk_warnings(bench_llt_floor)
+
+# ---- sim (helper "sim"): simulator speed standing in the 50° groove next to MuJoCo 2.2 --------------------------
+# Debian's imported target mujoco::mujoco lists a non-existent include directory, so the library is found directly.
+find_library(STEEPWALK_MUJOCO_LIBRARY NAMES mujoco)
+find_path(STEEPWALK_MUJOCO_INCLUDE_DIR NAMES mujoco/mujoco.h)
+if(STEEPWALK_MUJOCO_LIBRARY AND STEEPWALK_MUJOCO_INCLUDE_DIR)
+  add_executable(bench_sim_groove sim_groove.cpp)
+  target_link_libraries(bench_sim_groove PRIVATE steepwalk::sim ${STEEPWALK_MUJOCO_LIBRARY})
+  target_include_directories(bench_sim_groove SYSTEM PRIVATE ${STEEPWALK_MUJOCO_INCLUDE_DIR})
+  steepwalk_warnings(bench_sim_groove)
+endif()
+# ---- end sim ------------------------------------------------------------------------------------------------------

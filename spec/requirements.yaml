@@ -501,3 +501,336 @@ requirements:
     source: "issue 2 §1 (module graph); docs/architecture.md"
     verification: "test: tests/spec/check_module_graph.py over the link properties CMake configured (module_graph.txt)"
     tests: [build_module_graph]
+
+  # Requirements of the whole-body controller core, steepwalk::control (helper "control"; issue 3 §1 and §5).
+  - id: SW-CTRL-001
+    statement: >-
+      ControllerConfig holds every controller and static-walk parameter with the paper's Table 1 values as defaults
+      (μ 0.5, K_pcom, K_dcom, K_pbase, K_dbase, K_sw 300, D_sw 6, S_w, W_τ, α 0.01, f_min 0, f_max 10·m, stepLoff, stepH,
+      d, phase durations, h_d, gait RH RF LH LF) plus regularisation, pyramid, torque-row, stance PD, slew, fallback,
+      residual-fault and rate settings, and loads from YAML (from_yaml_string / from_yaml_file) with yaml-cpp; every key
+      is documented in docs/configuration.md.
+    source: "paper Table 1, Sec. 3, 5.3, 5.4; issue 3 §1 (configuration)"
+    verification: "test: defaults compared with Table 1; a YAML document setting every kind of key; file loading"
+    tests: [control_config]
+  - id: SW-CTRL-002
+    statement: >-
+      The configuration is validated once; an unknown key, a wrong type, a syntax error or an out-of-range value throws
+      std::invalid_argument whose message names the key, the value and the allowed range (the file too, when loaded
+      from one); the controller constructor validates as well.
+    source: "issue 3 §1; house style (contracts that speak)"
+    verification: "test: 27 out-of-range cases, unknown key, wrong types, syntax error, each message checked"
+    tests: [control_config]
+  - id: SW-CTRL-003
+    statement: >-
+      The desired wrench is b = [K_pcom e_x + K_dcom ė_x + m(ẍ^d − g_W); K_pbase e_R + K_dbase e_ω + I_G ω̇^d] with
+      g_W = (0, 0, −9.81), e_R the rotation vector of R_d R_bᵀ, all errors, angular velocities and I_G in the world frame.
+    source: "paper eq. 3–5 multiplied through by m and I_G (issue 3 §1)"
+    verification: "test: each term against the formula; K_dcom,z = 0; rotation vector vs angle-axis incl. near 0 and π"
+    tests: [control_wbc]
+  - id: SW-CTRL-004
+    statement: >-
+      The centroidal map A of eq. 5 uses the contact points (foot sphere centre − r·n, in W) relative to the CoM, with
+      the CoM offset in the base frame a parameter (default: the model's CoM at the stand pose).
+    source: "paper eq. 5, Sec. 5.2; issue 3 §1"
+    verification: "test: A's blocks against [p×] of independently computed contact points with a configured CoM offset; reported A f"
+    tests: [control_wbc, control_grf_properties]
+  - id: SW-CTRL-005
+    statement: >-
+      The GRF QP is eq. 6 with H = 2(AᵀS_wA + αW), g = −2AᵀS_w b over the stance feet (12 variables for 4 feet on
+      GrfSolver4, 9 for 3 on GrfSolver3), rows per foot in the layout of shared/qp/grf-groove-dev.qp (t₁−μn, t₂−μn,
+      −t₂−μn, −t₁−μn ≤ 0, then f_min ≤ nᵀf ≤ f_max; t₁ the walking direction projected on the surface, t₂ = n × t₁),
+      per-leg bounds set per tick, warm-started tick to tick; the wrench residual ‖A f − b‖ is reported with every solve.
+    source: "paper eq. 6–8, Sec. 3.2; issue 3 §1"
+    verification: "test: built H, g and rows compared with the formulas on the groove scene; rows and bounds equal to those of 500 problems of grf-groove-dev.qp (3 and 4 feet) to 1e-12; residual recomputed from the forces; warm start gives the cold answer"
+    tests: [control_groove, control_grf_properties]
+  - id: SW-CTRL-006
+    statement: >-
+      Every certified force distribution lies inside each foot's friction pyramid and normal-force bounds to 1e-9 of
+      the force scale, over random stance sets (3 or 4 feet), normals, μ, CoM offsets, desired accelerations,
+      bounds, regularisations and pyramids.
+    source: "paper eq. 7–8; issue 3 §5"
+    verification: "test: RapidCheck property (fixed seed, 1000 cases)"
+    tests: [control_grf_properties]
+  - id: SW-CTRL-007
+    statement: >-
+      When the desired wrench is achievable inside the cones, the residual obeys ‖A f − b‖² ≤ α f*ᵀWf*/min S_w for any
+      feasible f* with A f* = b, so the wrench is tracked exactly as α → 0.
+    source: "paper eq. 6, Remark 3; issue 3 §5"
+    verification: "test: RapidCheck property over α = 1e-2, 1e-5, 1e-8 against the bound; residual ≤ 1e-4 ‖b‖ at 1e-8"
+    tests: [control_grf_properties]
+  - id: SW-CTRL-008
+    statement: >-
+      The force distribution is equivariant: rotating the whole scene about the vertical axis (inertia and t₁ rotated
+      with it) rotates the forces; mirroring left/right with a mirror-symmetric inertia mirrors them (legs swapped);
+      scaling mass, inertia, bounds and gains by k scales them by k. The conditions are stated in the test.
+    source: "issue 3 §5 (symmetries); house style (cross-algorithm identities)"
+    verification: "test: three RapidCheck properties, agreement to 1e-8 of the force scale"
+    tests: [control_grf_properties]
+  - id: SW-CTRL-009
+    statement: >-
+      The regulariser is selectable: force norm (W = I), torque minimisation W = J_c Sᵀ W_τ S J_cᵀ (default), normal
+      alignment W = blkdiag(T_i diag(K_t1, K_t2, 1) T_iᵀ); each produces what it claims.
+    source: "paper Sec. 5.3, eq. 16"
+    verification: "test: W = I builds the stated H; torque-min lowers ‖τ‖_{W_τ} (flat ground, strict) with the exact optimality inequality (flat and groove); eq. 16 lowers |f_t|/f_n"
+    tests: [control_groove]
+  - id: SW-CTRL-010
+    statement: >-
+      The pyramid is the paper's circumscribed one (μ) or, as an option, the inscribed one (μ/√2), whose forces lie
+      inside the round friction cone.
+    source: "paper eq. 8; issue 3 §1"
+    verification: "test: groove scene and the cone property check |f_t| ≤ μ f_n for the inscribed pyramid"
+    tests: [control_groove, control_grf_properties]
+  - id: SW-CTRL-011
+    statement: >-
+      Optionally (off by default) the joint-torque limits are hard QP rows |J_iᵀ f_i| ≤ τ_max(q); they are added
+      lazily (a second, 8c-row solve warm-started from the 5c-row answer only when that answer violates a limit), so
+      the option costs one torque check per tick unless a limit binds.
+    source: "paper Sec. 5.3 (found too expensive there); issue 3 §1"
+    verification: "test: non-binding limits use the fast path only; binding limits are respected by the certified answer"
+    tests: [control_wbc]
+  - id: SW-CTRL-012
+    statement: >-
+      Stance feed-forward torques are τ_ff = −J_iᵀ f_i (eq. 9) with J_i the Jacobian of the lowerleg point at the
+      contact, f in W (rotated into B by the Jacobian's R_WB).
+    source: "paper eq. 9"
+    verification: "test: against central differences of the virtual work of f at the body-fixed contact point (model body poses only)"
+    tests: [control_wbc]
+  - id: SW-CTRL-013
+    statement: >-
+      Stance legs add a low-gain joint PD (configurable, defaults documented) around references computed in closed
+      form from the desired base pose, p_B = R_dᵀ(p_W − x^d_com) + Bx_com, then IK, with rates from the corrected eq. 11,
+      so that a world-fixed foot stays fixed under any desired base motion.
+    source: "paper eq. 10, 11, Sec. 3.1; issue 3 §1"
+    verification: "test: FK of the references returns the world-fixed foot (50 random base poses); rates vs finite differences"
+    tests: [control_wbc]
+  - id: SW-CTRL-014
+    statement: "Swing legs get the joint impedance K_sw, D_sw around the caller's references plus the leg's own gravity torques."
+    source: "paper Sec. 2.4, Table 1; issue 3 §1"
+    verification: "test: τ_ff and τ_PD of a swing leg against the formula and the model's leg gravity torques"
+    tests: [control_wbc]
+  - id: SW-CTRL-015
+    statement: >-
+      The command is protected: slew-limited against the previous command (configurable rate) and clamped to the
+      model's τ_max(q), with a saturation flag per joint and a fault bit.
+    source: "issue 3 §1 (output protection)"
+    verification: "test: a 600 N m demand clamps to 150 N m with flags; a reversed demand moves ≤ 5 N m per tick"
+    tests: [control_wbc]
+  - id: SW-CTRL-016
+    statement: >-
+      A QP that is not certified (infeasible, invalid, inaccurate, out of iterations) is a defined event: the tick
+      applies the last certified forces re-projected onto the current cones and bounds (or b's force shared and
+      projected when none exists), returns TickStatus::kDegraded with kFaultQpFallback, counts it, and after
+      max_fallback_ticks consecutive fallbacks raises the latched halt flag.
+    source: "issue 3 §1 (QP failure)"
+    verification: "test: crossing bounds and an iteration cap of 1 injected; status, bits, counters, finite projected forces, halt latch and clear"
+    tests: [control_wbc]
+  - id: SW-CTRL-017
+    statement: >-
+      A wrench residual above wrench_residual_threshold·m·g for wrench_residual_ticks consecutive QP ticks raises
+      kFaultWrenchResidual and degrades the tick, although the QP is certified.
+    source: "paper Remark 4; issue 3 §1"
+    verification: "test: all feet on one 50° slope with μ = 0.05 — certified QP, large residual, fault after the configured ticks"
+    tests: [control_wbc]
+  - id: SW-CTRL-018
+    statement: >-
+      The tick WholeBodyController::compute and GrfOptimizer::solve are noexcept and allocate nothing on every path
+      (3 or 4 feet, fewer, stance changes, fallback, invalid input, torque rows, reduced WBC rate).
+    source: "issue 3 §1 (real time); docs/architecture.md"
+    verification: "test: AllocationGuard (operator new and malloc counted, Eigen's no-malloc check on) around repeated ticks"
+    tests: [control_wbc, control_grf_properties]
+  - id: SW-CTRL-019
+    statement: >-
+      The WBC runs at 1 kHz by default, optionally at a lower rate (the paper's 133 Hz) with the joint PD every tick;
+      forces are held between updates and a stance change forces an update.
+    source: "paper Sec. 4.2; issue 3 §1"
+    verification: "test: 133 ± 1 QP updates in 1000 ticks, PD updated every tick, update on a stance change"
+    tests: [control_wbc]
+  - id: SW-CTRL-020
+    statement: >-
+      HyQ at the stand pose in the 50° groove with μ = 0.5: the QP is solved (certified), the forces sum to the weight
+      within 1 %, lie inside the cones, and a perturbed base pose gets a restoring wrench.
+    source: "paper Sec. 4.2 (groove experiment); issue 3 §1, §5"
+    verification: "test: both pyramids, 200 ticks each; base displaced 1 cm along each axis"
+    tests: [control_groove]
+  - id: SW-CTRL-021
+    statement: >-
+      A tick input that is not finite, has a non-unit stance normal, μ ≤ 0, negative bounds or a non-rotation matrix is
+      rejected: TickStatus::kInvalidInput, kFaultInvalidInput, damping-only finite torques, counted.
+    source: "issue 3 §1, §3 (safety); house style (safety checks are behaviour)"
+    verification: "test: six injected bad inputs, torques checked against −K_d,st q̇"
+    tests: [control_wbc]
+
+  # Requirements of the multibody simulator core (sim/, issue 4), helper "sim". IDs SW-SIM-001 … SW-SIM-099.
+  - id: SW-SIM-001
+    statement: >-
+      The simulator computes the forward dynamics of HyQ as a floating base (6 DoF) with 12 revolute joints over the
+      model's 13 bodies by Featherstone's articulated-body algorithm, and the inverse dynamics by RNEA; ABA followed by
+      RNEA returns the applied generalised forces (with gravity and external forces) to 1e-9.
+    source: "Issue 4 'What it simulates' and 'Dynamics identities'; Featherstone RBDA (2008) Tables 5.1, 7.1, 9.6"
+    verification: "test: random states/torques/external forces (RapidCheck) and transforms vs their 6x6 matrices"
+    tests: [sim_dynamics_properties, sim_dynamics_unit]
+  - id: SW-SIM-002
+    statement: >-
+      M(q) from CRBA is symmetric positive definite, equals ABA's response to unit generalised forces (gravity and
+      velocity zeroed) to 1e-10 relative, gives the kinetic energy ½uᵀMu, and M u̇ + h = τ holds for ABA's u̇.
+    source: "Issue 4 'Dynamics identities'; RBDA Table 6.2"
+    verification: "test: RapidCheck over random HyQ states"
+    tests: [sim_dynamics_properties]
+  - id: SW-SIM-003
+    statement: >-
+      With gravity, damping and contacts off, joint torques do not change the total spatial momentum: the momentum
+      rate implied by ABA is zero to round-off (and equals the external plus gravity wrench when those are on), and
+      along a 10 s RK4 trajectory linear momentum changes < 1e-9 and angular momentum about the CoM < 1e-6 relative.
+    source: "Issue 4 'Checks against physics: Integrator' (momentum conservation)"
+    verification: "test: instantaneous identity on random states; trajectory momentum in sim_integrator"
+    tests: [sim_dynamics_properties, sim_integrator]
+  - id: SW-SIM-004
+    statement: >-
+      The simulated tree is built from steepwalk::model (bodies, joint frames, axes, masses, CoMs, inertias, joint
+      damping 0.1 N m s/rad, friction, joint limits): body poses and foot positions equal the model's kinematics and
+      the gravity vector equals the model's generalized_gravity (mapped to the simulator's coordinates) to 1e-9; joint
+      limits act as one-sided spring-dampers (k = 1e4 N m/rad, b = 20 N m s/rad) that never pull.
+    source: "Issue 4 'What it simulates'; brief sim.md stage 1"
+    verification: "test: comparison with the model module's independent implementation; passive torque cases"
+    tests: [sim_dynamics_unit]
+  - id: SW-SIM-005
+    statement: >-
+      The dynamics algorithms and integrator steps are noexcept and allocate nothing after construction.
+    source: "docs/architecture.md real-time rules; brief common.md"
+    verification: "test: AllocationGuard (operator new and malloc counted) around ABA, RNEA, CRBA, Euler and RK4 steps"
+    tests: [sim_dynamics_unit]
+  - id: SW-SIM-006
+    statement: >-
+      Configuration is validated once: invalid trees (parent order, non-unit axis, mass <= 0, inertia not positive
+      definite, negative damping, lower >= upper, wrong joint count) and invalid options throw std::invalid_argument
+      whose message names the offending value.
+    source: "brief common.md (configuration-time validation)"
+    verification: "test: each invalid input and the exact message fragment"
+    tests: [sim_dynamics_unit]
+  - id: SW-SIM-010
+    statement: >-
+      Time stepping is semi-implicit (symplectic) Euler with N substeps inside each 1 ms control period (N a parameter),
+      RK4 optional; free fall matches z0 − g t²/2 with semi-implicit Euler's exact first-order error g t h/2 (ratio 2.000
+      per halving of h = 1 ms/N) and RK4 to round-off.
+    source: "Issue 4 'Integration' and 'Checks against physics: Integrator'"
+    verification: "test: free fall of HyQ for N = 1, 2, 4, 8"
+    tests: [sim_integrator]
+  - id: SW-SIM-011
+    statement: >-
+      For a free-floating HyQ moving its joints (gravity, damping, limits, contacts off, zero torque, non-zero initial
+      velocities) the energy error shrinks at the integrator's order as the step is halved (semi-implicit Euler ratio 2,
+      RK4 ratio 16, within a factor 1.4), and at the finest step (RK4, 0.25 ms) the relative energy drift over 10 s is
+      below 1e-4. Semi-implicit Euler does not reach 1e-4 over 10 s at a practical step (6e-4 at 62.5 µs), so the 10 s
+      criterion is carried by RK4.
+    source: "Issue 4 'Checks against physics: Integrator'"
+    verification: "test: printed error ratios and drift"
+    tests: [sim_integrator]
+  - id: SW-SIM-020
+    statement: >-
+      An MJCF of HyQ is generated in code from the same HyqModel (sim::hyq_mjcf); loaded in MuJoCo 2.2 headless, its
+      M(q) (mj_fullM) and gravity torques (qfrc_bias at zero velocity) equal the simulator's, mapped through MuJoCo's
+      free-joint velocity convention, to 1e-9 over random configurations; an MJCF with one inertia rotated by 90° fails.
+    source: "Issue 4 'Against an independent engine (required)'"
+    verification: "test: RapidCheck over random configurations + negative control"
+    tests: [sim_mujoco_crosscheck]
+  - id: SW-SIM-021
+    statement: >-
+      Contact-free trajectories over 1 s from random states under random constant torques (gravity and damping on,
+      limits off) agree with MuJoCo's RK4 at 0.1 ms to 1e-9 m (base position), 1e-8 rad (orientation), 1e-10 rad
+      (joints) and 1e-8 (velocities), and the difference shrinks when the step is halved.
+    source: "Issue 4 'Against an independent engine (required)'"
+    verification: "test: 4 random trajectories at h = 0.1 ms and 0.05 ms"
+    tests: [sim_mujoco_crosscheck]
+  - id: SW-SIM-030
+    statement: >-
+      Terrain primitives plane, inclined plane, V-groove (walls z = |y|·tan θ either side of the world x axis, θ in
+      [0°, 70°], length >= 5 m), box step and height map give the signed distance and outward normal of a point per
+      surface feature; invalid parameters throw std::invalid_argument naming the value.
+    source: "Issue 4 'Contacts'"
+    verification: "test: distances/normals at known points; height map sampled from an incline equals the incline"
+    tests: [sim_contact]
+  - id: SW-SIM-031
+    statement: >-
+      Coulomb friction with real stick–slip (tangential spring–damper anchor, sliding at μ_k f_n with the anchor
+      following): a block on an inclined plane with tan θ < μ moves < 0.1 mm in 10 s; with tan θ > μ it slides with
+      acceleration g(sin θ − μ_k cos θ) within 2 %.
+    source: "Issue 4 'Checks against physics: Friction'"
+    verification: "test: 10 kg block, 20° and 35° slopes, μ_s 0.5, μ_k 0.4 (measured: 6e-16 m; 0.000 %)"
+    tests: [sim_contact]
+  - id: SW-SIM-032
+    statement: >-
+      A foot sphere (model radius) pushed tangentially at 0.95 μ f_n does not move (< 1e-6 m in 1 s) and at 1.05 μ f_n
+      slides with acceleration (F − μ_k f_n)/m within 3 %.
+    source: "Issue 4 'Checks against physics: Friction'"
+    verification: "test: foot body with held orientation (a free sphere would roll)"
+    tests: [sim_contact]
+  - id: SW-SIM-033
+    statement: >-
+      Compliant normal contact f_n = max(0, k_n δ + b_n δ̇) never pulls; a dropped sphere settles at the predicted
+      penetration m g / k_n (within 0.1 %) and rebounds with the restitution of the clamped spring–damper model
+      (1-D reference integration, within 0.03). Defaults k_n = k_t = 1e5 N/m, b_n = b_t = 300 N s/m, stable for
+      h < 1.6 ms (contact.hpp states the bound).
+    source: "Issue 4 'Checks against physics: Contact'"
+    verification: "test: 2 kg sphere, b_n = 1000 and 50 N s/m"
+    tests: [sim_contact]
+  - id: SW-SIM-040
+    statement: >-
+      HyQ held by a stiff joint PD (K_p 3000 N m/rad, K_d 30 N m s/rad, static feed-forward) at the stand pose on flat
+      ground stands 20 s with foot motion < 0.5 mm (measured 1.7e-5 m).
+    source: "Issue 4 'Checks against physics' (stiff-PD stand)"
+    verification: "test: sim::run_pd_stand"
+    tests: [sim_stand]
+  - id: SW-SIM-041
+    statement: >-
+      In a 50° groove with μ = 1 the PD-held robot stands with every foot on its wall without slipping (< 1 mm;
+      measured 9e-5 m at 1, 2 and 4 substeps).
+    source: "Issue 4 'Checks against physics' (stiff-PD stand)"
+    verification: "test: sim::run_pd_stand, 20 s at the default 2 substeps, 10 s at 1 and 4"
+    tests: [sim_stand]
+  - id: SW-SIM-042
+    statement: >-
+      On a single 50° plane with μ = 1 the PD-held robot slides (no static contact force within 45° of a normal 50°
+      from vertical can carry its weight): foot slip > 5 cm within 2 s.
+    source: "Issue 4 'Checks against physics' (the contact model can say no)"
+    verification: "test: sim::run_pd_stand on Terrain::inclined(50°)"
+    tests: [sim_stand]
+  - id: SW-SIM-043
+    statement: >-
+      Actuators: commanded torques are clamped to the model's torque limits (URDF 150 N m or lever model; switchable
+      off) and tracked with a first-order lag (default 5 ms, exact exponential per substep).
+    source: "Issue 4 'Actuators and sensors'"
+    verification: "test: step response equals 150 (1 − e^(−t/T)); limits off passes the command"
+    tests: [sim_simulator]
+  - id: SW-SIM-044
+    statement: >-
+      Sensors fill sw_sensors (time, q, q̇, τ, orientation, gyro, accelerometer specific force: +g at rest) with
+      optional seeded Gaussian noise (issue defaults), bias, quantisation and a delay of whole ticks; runs are
+      deterministic given the seed and differ between seeds.
+    source: "Issue 4 'Actuators and sensors'; include/steepwalk/steepwalk.h"
+    verification: "test: repeated runs, noise statistics, quantum, delay, standing accelerometer and force balance"
+    tests: [sim_simulator]
+  - id: SW-SIM-045
+    statement: >-
+      The simulator resets to named poses: stand on a plane (base aligned with its normal, feet on the surface) and
+      stand in a groove of angle θ with every foot on its wall (IK), and step() is noexcept and allocation-free.
+    source: "Issue 4 'Interface and tools'"
+    verification: "test: foot distances from the walls at 20°, 50°, 70°; AllocationGuard around step()"
+    tests: [sim_simulator]
+  - id: SW-SIM-046
+    statement: >-
+      A plain CSV log (header + rows, default 100 Hz) holds time, base pose and twist, q, q̇, τ commanded and applied,
+      foot contact forces and slip.
+    source: "Issue 4 'Interface and tools' (logging)"
+    verification: "test: header, column count, row count at 100 Hz; bad path and rate rejected"
+    tests: [sim_simulator]
+  - id: SW-SIM-050
+    statement: >-
+      `steepwalk sim --terrain flat|slope|groove --angle-deg A --mu-sim M --pd-stand T --json [--seed S]` runs the
+      stiff-PD stand for T simulated seconds and prints one JSON object with max_foot_slip_m, base_drop_m, sim_time_s,
+      wall_s and steps_per_s; a bad command line exits 2 with the usage.
+    source: "issue 4, Interface and tools"
+    verification: >-
+      test: the 50° groove with mu = 1 holds (slip < 1 mm), the single 50° plane with mu = 1 slides (slip > 5 cm),
+      the keys are present, bad options exit 2.
+    tests: [cli_sim_stand]

@@ -3,4 +3,5 @@
 #   the C ABI (steepwalk::steepwalk) composes the tick. sim/ and the adapter use the core, never the reverse.
 add_subdirectory(qp)
 add_subdirectory(model)
+add_subdirectory(control)
 add_subdirectory(cli)

@@ -32,4 +32,8 @@ struct Command {
 int run_qp_command(Args args);
 extern const std::string_view kQpUsage;
 
+/// `steepwalk sim ...` (sim_command.cpp): the simulator's stiff-PD stand.
+int run_sim_command(Args args);
+extern const std::string_view kSimUsage;
+
 }  // namespace steepwalk::cli

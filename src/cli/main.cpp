@@ -18,6 +18,7 @@ namespace {
 // Add a subcommand here (and its source file in src/cli/CMakeLists.txt).
 const Command kCommands[] = {
     {"qp", "solve or benchmark the quadratic programs of a .qp file", kQpUsage, run_qp_command},
+    {"sim", "run the simulator's stiff-PD stand on flat ground, a slope or the groove", kSimUsage, run_sim_command},
 };
 
 void print_main_usage(std::FILE* out) {

@@ -48,3 +48,8 @@ if(STEEPWALK_VALGRIND AND NOT STEEPWALK_SANITIZE)
                    --file ${qp_shared}/grf-groove-dev.qp --filter-n 9)
   steepwalk_test_properties(cli_callgrind REQS SW-QP-057 LABELS cli perf TIMEOUT 300)
 endif()
+
+# `steepwalk sim`: the stiff-PD stand holds in the 50° groove and slides on a single 50° plane (mu = 1).
+add_test(NAME cli_sim_stand
+         COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_sim_stand.py --steepwalk ${steepwalk_exe})
+steepwalk_test_properties(cli_sim_stand REQS SW-SIM-050 LABELS cli sim TIMEOUT 300)

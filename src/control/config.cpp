@@ -1,0 +1,355 @@
+// ControllerConfig: defaults (Table 1), validation and the YAML loader (config.hpp, docs/configuration.md).
+#include <steepwalk/control/config.hpp>
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace steepwalk::control {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
+// Range [lo, hi] with open/closed ends, rendered as in the messages ("(0, inf)", "[0, 1]").
+struct Range {
+  double lo;
+  double hi;
+  bool lo_open;
+  bool hi_open;
+  [[nodiscard]] bool contains(double v) const {
+    if (std::isnan(v)) return false;
+    const bool above = lo_open ? v > lo : v >= lo;
+    const bool below = hi_open ? v < hi : v <= hi;
+    return above && below;
+  }
+  [[nodiscard]] std::string str() const {
+    return std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
+  }
+};
+constexpr Range kPositive{0.0, kInf, true, true};          // (0, inf)
+constexpr Range kNonNegative{0.0, kInf, false, true};      // [0, inf)
+constexpr Range kPositiveOrInf{0.0, kInf, true, false};    // (0, inf]
+
+[[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& allowed) {
+  throw std::invalid_argument("ControllerConfig: " + key + " = " + value + " is out of range; allowed: " + allowed);
+}
+
+void check(const std::string& key, double v, const Range& r) {
+  if (!r.contains(v)) fail(key, num(v), r.str());
+}
+
+template <int N>
+void check_vec(const std::string& key, const Eigen::Matrix<double, N, 1>& v, const Range& r) {
+  for (int i = 0; i < N; ++i) check(key + "[" + std::to_string(i) + "]", v[i], r);
+}
+
+void check_int(const std::string& key, int v, int lo, int hi) {
+  if (v < lo || v > hi)
+    fail(key, std::to_string(v), "integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+}
+
+// ---- YAML helpers: every error names the key ----
+
+[[noreturn]] void type_error(const std::string& key, const YAML::Node& n, const std::string& expected) {
+  std::string got;
+  try {
+    got = YAML::Dump(n);
+  } catch (...) {
+    got = "?";
+  }
+  throw std::invalid_argument("ControllerConfig: " + key + " = " + got + " is not " + expected);
+}
+
+double as_double(const std::string& key, const YAML::Node& n) {
+  if (!n.IsScalar()) type_error(key, n, "a number");
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    type_error(key, n, "a number");
+  }
+}
+
+int as_int(const std::string& key, const YAML::Node& n) {
+  if (!n.IsScalar()) type_error(key, n, "an integer");
+  try {
+    return n.as<int>();
+  } catch (const YAML::Exception&) {
+    type_error(key, n, "an integer");
+  }
+}
+
+bool as_bool(const std::string& key, const YAML::Node& n) {
+  if (!n.IsScalar()) type_error(key, n, "true or false");
+  try {
+    return n.as<bool>();
+  } catch (const YAML::Exception&) {
+    type_error(key, n, "true or false");
+  }
+}
+
+std::string as_string(const std::string& key, const YAML::Node& n) {
+  if (!n.IsScalar()) type_error(key, n, "a string");
+  return n.as<std::string>();
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> as_vec(const std::string& key, const YAML::Node& n) {
+  if (!n.IsSequence() || static_cast<int>(n.size()) != N)
+    type_error(key, n, "a list of " + std::to_string(N) + " numbers");
+  Eigen::Matrix<double, N, 1> v;
+  for (int i = 0; i < N; ++i) v[i] = as_double(key + "[" + std::to_string(i) + "]", n[static_cast<std::size_t>(i)]);
+  return v;
+}
+
+Mat3 as_mat3(const std::string& key, const YAML::Node& n) {
+  if (!n.IsSequence() || n.size() != 3) type_error(key, n, "a list of 3 rows of 3 numbers");
+  Mat3 M;
+  for (int r = 0; r < 3; ++r) M.row(r) = as_vec<3>(key + "[" + std::to_string(r) + "]", n[static_cast<std::size_t>(r)]);
+  return M;
+}
+
+model::Leg as_leg(const std::string& key, const YAML::Node& n) {
+  const std::string s = as_string(key, n);
+  for (model::Leg l : model::kAllLegs)
+    if (s == model::leg_name(l)) return l;
+  fail(key, s, "one of LF, RF, LH, RH");
+}
+
+using Setter = std::function<void(ControllerConfig&, const std::string&, const YAML::Node&)>;
+
+const std::vector<std::pair<std::string, Setter>>& setters() {
+  static const std::vector<std::pair<std::string, Setter>> table = {
+      {"kp_com", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.kp_com = as_vec<3>(k, n); }},
+      {"kd_com", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.kd_com = as_vec<3>(k, n); }},
+      {"kp_base", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.kp_base = as_vec<3>(k, n); }},
+      {"kd_base", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.kd_base = as_vec<3>(k, n); }},
+      {"mu", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.mu = as_double(k, n); }},
+      {"wrench_weights",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.wrench_weights = as_vec<6>(k, n); }},
+      {"alpha", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.alpha = as_double(k, n); }},
+      {"regularization",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         const std::string s = as_string(k, n);
+         if (s == "force_norm") c.regularization = Regularization::kForceNorm;
+         else if (s == "torque_min") c.regularization = Regularization::kTorqueMin;
+         else if (s == "normal_alignment") c.regularization = Regularization::kNormalAlignment;
+         else fail(k, s, "one of force_norm, torque_min, normal_alignment");
+       }},
+      {"torque_weights",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.torque_weights = as_vec<3>(k, n); }},
+      {"normal_alignment_kt1",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.normal_alignment_kt1 = as_double(k, n); }},
+      {"normal_alignment_kt2",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.normal_alignment_kt2 = as_double(k, n); }},
+      {"friction_pyramid",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         const std::string s = as_string(k, n);
+         if (s == "circumscribed") c.friction_pyramid = FrictionPyramid::kCircumscribed;
+         else if (s == "inscribed") c.friction_pyramid = FrictionPyramid::kInscribed;
+         else fail(k, s, "one of circumscribed, inscribed");
+       }},
+      {"f_min_N", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.f_min_N = as_double(k, n); }},
+      {"f_max_mass_multiple",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.f_max_mass_multiple = as_double(k, n); }},
+      {"torque_limit_constraints",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.torque_limit_constraints = as_bool(k, n); }},
+      {"qp_kkt_tolerance",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.qp_kkt_tolerance = as_double(k, n); }},
+      {"qp_max_iterations",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.qp_max_iterations = as_int(k, n); }},
+      {"com_offset_B",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         if (n.IsNull()) c.com_offset_B.reset();
+         else c.com_offset_B = as_vec<3>(k, n);
+       }},
+      {"inertia_B",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         if (n.IsNull()) c.inertia_B.reset();
+         else c.inertia_B = as_mat3(k, n);
+       }},
+      {"kp_stance", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.kp_stance = as_vec<3>(k, n); }},
+      {"kd_stance", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.kd_stance = as_vec<3>(k, n); }},
+      {"k_swing", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.k_swing = as_double(k, n); }},
+      {"d_swing", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.d_swing = as_double(k, n); }},
+      {"torque_slew_limit_Nm_per_s",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         c.torque_slew_limit_Nm_per_s = as_double(k, n);
+       }},
+      {"max_fallback_ticks",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.max_fallback_ticks = as_int(k, n); }},
+      {"wrench_residual_threshold",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         c.wrench_residual_threshold = as_double(k, n);
+       }},
+      {"wrench_residual_ticks",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.wrench_residual_ticks = as_int(k, n); }},
+      {"control_rate_hz",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.control_rate_hz = as_double(k, n); }},
+      {"wbc_rate_hz", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.wbc_rate_hz = as_double(k, n); }},
+      {"gait_sequence",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         if (!n.IsSequence() || n.size() != 4) type_error(k, n, "a list of the 4 legs");
+         for (std::size_t i = 0; i < 4; ++i) c.gait_sequence[i] = as_leg(k + "[" + std::to_string(i) + "]", n[i]);
+       }},
+      {"step_length_offset_m",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.step_length_offset_m = as_double(k, n); }},
+      {"step_height_m",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.step_height_m = as_double(k, n); }},
+      {"stability_margin_m",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.stability_margin_m = as_double(k, n); }},
+      {"t_move_com_s", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.t_move_com_s = as_double(k, n); }},
+      {"t_load_s", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.t_load_s = as_double(k, n); }},
+      {"t_swing_s", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.t_swing_s = as_double(k, n); }},
+      {"height_m", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.height_m = as_double(k, n); }},
+  };
+  return table;
+}
+
+std::string key_list() {
+  std::string s;
+  for (const auto& [k, fn] : setters()) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+}  // namespace
+
+const char* regularization_name(Regularization r) noexcept {
+  switch (r) {
+    case Regularization::kForceNorm: return "force_norm";
+    case Regularization::kTorqueMin: return "torque_min";
+    case Regularization::kNormalAlignment: return "normal_alignment";
+  }
+  return "unknown";
+}
+
+const char* friction_pyramid_name(FrictionPyramid p) noexcept {
+  switch (p) {
+    case FrictionPyramid::kCircumscribed: return "circumscribed";
+    case FrictionPyramid::kInscribed: return "inscribed";
+  }
+  return "unknown";
+}
+
+void ControllerConfig::validate() const {
+  check_vec<3>("kp_com", kp_com, kPositive);
+  check_vec<3>("kd_com", kd_com, kNonNegative);  // K_dcom,z = 0 in Table 1
+  check_vec<3>("kp_base", kp_base, kPositive);
+  check_vec<3>("kd_base", kd_base, kNonNegative);
+  check("mu", mu, kPositive);
+  check_vec<6>("wrench_weights", wrench_weights, kPositive);
+  check("alpha", alpha, kPositive);
+  if (static_cast<int>(regularization) < 0 || static_cast<int>(regularization) > 2)
+    fail("regularization", std::to_string(static_cast<int>(regularization)),
+         "one of force_norm, torque_min, normal_alignment");
+  check_vec<3>("torque_weights", torque_weights, kPositive);
+  check("normal_alignment_kt1", normal_alignment_kt1, kPositive);
+  check("normal_alignment_kt2", normal_alignment_kt2, kPositive);
+  if (static_cast<int>(friction_pyramid) < 0 || static_cast<int>(friction_pyramid) > 1)
+    fail("friction_pyramid", std::to_string(static_cast<int>(friction_pyramid)), "one of circumscribed, inscribed");
+  check("f_min_N", f_min_N, kNonNegative);
+  check("f_max_mass_multiple", f_max_mass_multiple, kPositive);
+  check("qp_kkt_tolerance", qp_kkt_tolerance, Range{0.0, 1e-3, true, false});
+  check_int("qp_max_iterations", qp_max_iterations, 0, 1000000);
+  if (com_offset_B) check_vec<3>("com_offset_B", *com_offset_B, Range{-1.0, 1.0, false, false});
+  if (inertia_B) {
+    const Mat3& I = *inertia_B;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        if (!std::isfinite(I(r, c)))
+          fail("inertia_B[" + std::to_string(r) + "][" + std::to_string(c) + "]", num(I(r, c)), "finite numbers");
+    for (int r = 0; r < 3; ++r)
+      for (int c = r + 1; c < 3; ++c)
+        if (std::abs(I(r, c) - I(c, r)) > 1e-9 * (1.0 + I.cwiseAbs().maxCoeff()))
+          fail("inertia_B[" + std::to_string(r) + "][" + std::to_string(c) + "]", num(I(r, c)),
+               "a symmetric matrix (inertia_B[" + std::to_string(c) + "][" + std::to_string(r) + "] = " +
+                   num(I(c, r)) + ")");
+    const Eigen::SelfAdjointEigenSolver<Mat3> eig(I, Eigen::EigenvaluesOnly);
+    if (!(eig.eigenvalues()[0] > 0.0))
+      fail("inertia_B", "a matrix with smallest eigenvalue " + num(eig.eigenvalues()[0]),
+           "symmetric positive definite matrices");
+  }
+  check_vec<3>("kp_stance", kp_stance, kNonNegative);
+  check_vec<3>("kd_stance", kd_stance, kNonNegative);
+  check("k_swing", k_swing, kPositive);
+  check("d_swing", d_swing, kNonNegative);
+  check("torque_slew_limit_Nm_per_s", torque_slew_limit_Nm_per_s, kPositiveOrInf);
+  check_int("max_fallback_ticks", max_fallback_ticks, 1, 1000000);
+  check("wrench_residual_threshold", wrench_residual_threshold, kPositive);
+  check_int("wrench_residual_ticks", wrench_residual_ticks, 1, 1000000);
+  check("control_rate_hz", control_rate_hz, Range{1.0, 1e5, false, false});
+  check("wbc_rate_hz", wbc_rate_hz, Range{1.0, control_rate_hz, false, false});
+  for (std::size_t i = 0; i < gait_sequence.size(); ++i) {
+    const int li = static_cast<int>(gait_sequence[i]);
+    if (li < 0 || li >= model::kNumLegs) fail("gait_sequence[" + std::to_string(i) + "]", std::to_string(li), "a leg");
+    for (std::size_t j = 0; j < i; ++j)
+      if (gait_sequence[j] == gait_sequence[i])
+        fail("gait_sequence[" + std::to_string(i) + "]", model::leg_name(gait_sequence[i]),
+             "a permutation of LF, RF, LH, RH (repeats gait_sequence[" + std::to_string(j) + "])");
+  }
+  check("step_length_offset_m", step_length_offset_m, Range{0.0, 1.0, false, false});
+  check("step_height_m", step_height_m, Range{0.0, 1.0, true, false});
+  check("stability_margin_m", stability_margin_m, Range{0.0, 1.0, false, false});
+  check("t_move_com_s", t_move_com_s, kPositive);
+  check("t_load_s", t_load_s, kPositive);
+  check("t_swing_s", t_swing_s, kPositive);
+  check("height_m", height_m, Range{0.0, 2.0, true, false});
+}
+
+ControllerConfig ControllerConfig::from_yaml_string(std::string_view yaml) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml));
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(std::string("ControllerConfig: YAML syntax error: ") + e.what());
+  }
+  ControllerConfig c;
+  if (root.IsNull()) {
+    c.validate();
+    return c;
+  }
+  if (!root.IsMap()) throw std::invalid_argument("ControllerConfig: the document must be a mapping of keys");
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    bool known = false;
+    for (const auto& [name, set] : setters()) {
+      if (name != key) continue;
+      set(c, key, it->second);
+      known = true;
+      break;
+    }
+    if (!known) throw std::invalid_argument("ControllerConfig: unknown key '" + key + "'; known keys: " + key_list());
+  }
+  c.validate();
+  return c;
+}
+
+ControllerConfig ControllerConfig::from_yaml_file(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::invalid_argument("ControllerConfig: cannot read file '" + path + "'");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  try {
+    return from_yaml_string(ss.str());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string(e.what()) + " (in " + path + ")");
+  }
+}
+
+}  // namespace steepwalk::control

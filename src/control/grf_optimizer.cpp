@@ -1,0 +1,281 @@
+// The GRF QP of paper eq. 6–8 (grf_optimizer.hpp).
+#include <steepwalk/control/grf_optimizer.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <span>
+
+namespace steepwalk::control {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Mat3 skew(const Vec3& v) noexcept {
+  Mat3 S;
+  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
+  return S;
+}
+
+qp::Settings qp_settings(const ControllerConfig& c) {
+  qp::Settings s;
+  s.kkt_tolerance = c.qp_kkt_tolerance;
+  s.max_iterations = c.qp_max_iterations;
+  return s;
+}
+
+}  // namespace
+
+void contact_tangents(const Vec3& normal_W, const Vec3& walk_direction_W, Vec3& t1_W, Vec3& t2_W) noexcept {
+  // t₁: the walking direction projected on the contact plane (issue 3 §1), so the pyramid's edges follow the
+  // walk; degenerate directions fall back to e_x, then e_y (never both within 1e-6 of a unit n).
+  const std::array<Vec3, 3> candidates{walk_direction_W, Vec3::UnitX(), Vec3::UnitY()};
+  for (const Vec3& d : candidates) {
+    const Vec3 t = d - d.dot(normal_W) * normal_W;
+    const double len = t.norm();
+    if (std::isfinite(len) && len > 1e-6 * std::max(1.0, d.norm())) {
+      t1_W = t / len;
+      t2_W = normal_W.cross(t1_W);
+      return;
+    }
+  }
+  t1_W = Vec3::UnitX();
+  t2_W = normal_W.cross(t1_W);
+}
+
+double pyramid_mu(double mu, FrictionPyramid pyramid) noexcept {
+  return pyramid == FrictionPyramid::kInscribed ? mu / std::numbers::sqrt2 : mu;
+}
+
+double contact_margin(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
+                      const Vec3& f_W) noexcept {
+  const double fn = c.normal_W.dot(f_W);
+  const double ft1 = t1_W.dot(f_W);
+  const double ft2 = t2_W.dot(f_W);
+  // The four pyramid rows of eq. 8, each as the slack −(±t − μ'n)ᵀf ≥ 0, then both sides of the normal row.
+  double m = mu_eff * fn - std::abs(ft1);
+  m = std::min(m, mu_eff * fn - std::abs(ft2));
+  m = std::min(m, fn - c.f_min_N);
+  m = std::min(m, c.f_max_N - fn);
+  return m;
+}
+
+Vec3 project_to_contact_set(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
+                            const Vec3& f_W) noexcept {
+  double fn = c.normal_W.dot(f_W);
+  fn = std::min(std::max(fn, c.f_min_N), c.f_max_N);
+  fn = std::max(fn, 0.0);
+  const double lim = mu_eff * fn;
+  const double ft1 = std::clamp(t1_W.dot(f_W), -lim, lim);
+  const double ft2 = std::clamp(t2_W.dot(f_W), -lim, lim);
+  return fn * c.normal_W + ft1 * t1_W + ft2 * t2_W;
+}
+
+GrfOptimizer::GrfOptimizer(const ControllerConfig& config) : config_(config) {
+  config_.validate();
+  const qp::Settings s = qp_settings(config_);
+  solver4_ = std::make_unique<qp::GrfSolver4>(12, 20, s);
+  solver3_ = std::make_unique<qp::GrfSolver3>(9, 15, s);
+  dense_ = std::make_unique<qp::DenseSolver>(kMaxVariables, kMaxRows, s);
+  // Size every buffer once at its capacity so later resizes stay in place.
+  A_.setZero(6, kMaxVariables);
+  W_.setZero(kMaxVariables, kMaxVariables);
+  H_.setZero(kMaxVariables, kMaxVariables);
+  g_.setZero(kMaxVariables);
+  C_.setZero(kMaxRows, kMaxVariables);
+  lo_.setZero(kMaxRows);
+  hi_.setZero(kMaxRows);
+  xlo_.setConstant(kMaxVariables, -kInf);
+  xhi_.setConstant(kMaxVariables, kInf);
+  x_.setZero(kMaxVariables);
+}
+
+GrfOptimizer::~GrfOptimizer() = default;
+GrfOptimizer::GrfOptimizer(GrfOptimizer&&) noexcept = default;
+GrfOptimizer& GrfOptimizer::operator=(GrfOptimizer&&) noexcept = default;
+
+void GrfOptimizer::reset() noexcept {
+  torque_rows_active_ = false;
+  solver4_->reset();
+  solver3_->reset();
+  dense_->reset();
+}
+
+void GrfOptimizer::build(const GrfScene& scene) noexcept {
+  const int c = std::clamp(scene.num_contacts, 0, kMaxContacts);
+  n_ = 3 * c;
+  m_ = kRowsPerContact * c;
+  m_full_ = config_.torque_limit_constraints ? (kRowsPerContact + kTorqueRowsPerContact) * c : m_;
+
+  // Eq. 5: A = [I … I; [p_com,1×] … [p_com,c×]], p_com,i from the CoM to the contact point (W).
+  A_.resize(6, n_);
+  W_.setZero(n_, n_);
+  C_.setZero(m_full_, n_);
+  lo_.resize(m_full_);
+  hi_.resize(m_full_);
+  for (int i = 0; i < c; ++i) {
+    const GrfContact& k = scene.contacts[static_cast<std::size_t>(i)];
+    const std::size_t ui = static_cast<std::size_t>(i);
+    A_.block<3, 3>(0, 3 * i).setIdentity();
+    A_.block<3, 3>(3, 3 * i) = skew(k.p_com_W);
+
+    Vec3& t1 = t1_[ui];
+    Vec3& t2 = t2_[ui];
+    contact_tangents(k.normal_W, scene.walk_direction_W, t1, t2);
+    const double mu = pyramid_mu(k.mu, config_.friction_pyramid);
+    mu_eff_[ui] = mu;
+
+    // Regulariser W of eq. 6, block-diagonal in the contacts.
+    auto Wi = W_.block<3, 3>(3 * i, 3 * i);
+    switch (config_.regularization) {
+      case Regularization::kForceNorm:
+        Wi.setIdentity();
+        break;
+      case Regularization::kTorqueMin:
+        // Sec. 5.3: W = J_c Sᵀ W_τ S J_cᵀ; leg i's joint columns of J_c are jacobian_W, so the block is J W_τ Jᵀ.
+        Wi.noalias() = k.jacobian_W * config_.torque_weights.asDiagonal() * k.jacobian_W.transpose();
+        break;
+      case Regularization::kNormalAlignment: {
+        // Eq. 16: T W_n Tᵀ with T = [t₁ t₂ n], W_n = diag(K_t1, K_t2, 1).
+        Mat3 T;
+        T.col(0) = t1;
+        T.col(1) = t2;
+        T.col(2) = k.normal_W;
+        const Vec3 wn(config_.normal_alignment_kt1, config_.normal_alignment_kt2, 1.0);
+        Wi.noalias() = T * wn.asDiagonal() * T.transpose();
+        break;
+      }
+    }
+
+    // Eq. 7–8 in the row layout of shared/qp/grf-groove-dev.qp: the ≥ 0 rows of eq. 8 negated to ≤ 0.
+    const int r = kRowsPerContact * i;
+    const Vec3 mn = mu * k.normal_W;
+    C_.block<1, 3>(r + 0, 3 * i) = (t1 - mn).transpose();
+    C_.block<1, 3>(r + 1, 3 * i) = (t2 - mn).transpose();
+    C_.block<1, 3>(r + 2, 3 * i) = (-t2 - mn).transpose();
+    C_.block<1, 3>(r + 3, 3 * i) = (-t1 - mn).transpose();
+    C_.block<1, 3>(r + 4, 3 * i) = k.normal_W.transpose();
+    for (int j = 0; j < kPyramidRows; ++j) {
+      lo_[r + j] = -kInf;
+      hi_[r + j] = 0.0;
+    }
+    lo_[r + 4] = k.f_min_N;
+    hi_[r + 4] = k.f_max_N;
+
+    if (config_.torque_limit_constraints) {
+      // −τ_max ≤ τ_i = −J_iᵀ f_i ≤ τ_max (eq. 9 per leg), after all friction rows.
+      const int rt = m_ + kTorqueRowsPerContact * i;
+      C_.block<3, 3>(rt, 3 * i) = -k.jacobian_W.transpose();
+      lo_.segment<3>(rt) = -k.tau_max_Nm;
+      hi_.segment<3>(rt) = k.tau_max_Nm;
+    }
+  }
+
+  // Eq. 6 expanded: H = 2(AᵀS_wA + αW), g = −2AᵀS_w b (the constant bᵀS_w b is dropped).
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxVariables> SA = config_.wrench_weights.asDiagonal() * A_;
+  H_.resize(n_, n_);
+  H_.noalias() = 2.0 * A_.transpose().lazyProduct(SA);
+  H_.noalias() += (2.0 * config_.alpha) * W_;
+  // Symmetrise exactly: the solver checks symmetry and the products above are symmetric only up to rounding.
+  for (int a = 0; a < n_; ++a)
+    for (int bcol = a + 1; bcol < n_; ++bcol) {
+      const double v = 0.5 * (H_(a, bcol) + H_(bcol, a));
+      H_(a, bcol) = v;
+      H_(bcol, a) = v;
+    }
+  g_.resize(n_);
+  g_.noalias() = -2.0 * SA.transpose().lazyProduct(scene.b);
+  xlo_.setConstant(n_, -kInf);
+  xhi_.setConstant(n_, kInf);
+}
+
+qp::ProblemView GrfOptimizer::problem() const noexcept {
+  return qp::ProblemView{H_, g_, C_.topRows(m_), lo_.head(m_), hi_.head(m_), xlo_, xhi_};
+}
+
+qp::ProblemView GrfOptimizer::problem_with_torque_rows() const noexcept {
+  return qp::ProblemView{H_, g_, C_, lo_, hi_, xlo_, xhi_};
+}
+
+const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noexcept {
+  result_ = GrfResult{};
+  if (scene.num_contacts < 1 || scene.num_contacts > kMaxContacts) {
+    n_ = m_ = m_full_ = 0;
+    result_.qp_status = qp::Status::kInvalidInput;
+    return result_;
+  }
+  build(scene);
+  const qp::ProblemView p = problem();
+  const qp::Result* r = nullptr;
+  int iterations = 0;
+  // While the torque rows bound on the previous tick (same contacts), go straight to the full problem on the dense
+  // solver, warm-started from its own active set; the 5c-row fast path resumes once no torque row is active.
+  if (config_.torque_limit_constraints && warm_start && torque_rows_active_) {
+    r = &dense_->solve(problem_with_torque_rows(), true);
+    x_ = dense_->x();
+    iterations += r->iterations;
+    result_.torque_rows_used = true;
+  } else {
+    // Stage 1: the 5c-row problem on the fixed-size solver the QP fast path was tuned for.
+    std::span<const qp::ActiveConstraint> active;
+    if (scene.num_contacts == 4) {
+      r = &solver4_->solve(p, warm_start);
+      x_ = solver4_->x();
+      active = solver4_->active_set();
+    } else if (scene.num_contacts == 3) {
+      r = &solver3_->solve(p, warm_start);
+      x_ = solver3_->x();
+      active = solver3_->active_set();
+    } else {
+      r = &dense_->solve(p, false);
+      x_ = dense_->x();
+      active = dense_->active_set();
+    }
+    iterations += r->iterations;
+
+    if (config_.torque_limit_constraints && r->status == qp::Status::kSolved) {
+      // Stage 2 only if a limit is violated: the relaxation's optimum is then not feasible for the full problem.
+      bool violated = false;
+      for (int i = 0; i < scene.num_contacts && !violated; ++i) {
+        const GrfContact& k = scene.contacts[static_cast<std::size_t>(i)];
+        const Vec3 tau = -k.jacobian_W.transpose() * x_.segment<3>(3 * i);
+        for (int j = 0; j < 3; ++j)
+          if (std::abs(tau[j]) > k.tau_max_Nm[j]) violated = true;
+      }
+      if (violated) {
+        dense_->set_active_set(active);
+        r = &dense_->solve(problem_with_torque_rows(), true);
+        x_ = dense_->x();
+        iterations += r->iterations;
+        result_.torque_rows_used = true;
+      }
+    }
+  }
+  torque_rows_active_ = false;
+  if (result_.torque_rows_used && r->status == qp::Status::kSolved)
+    for (const qp::ActiveConstraint& a : dense_->active_set())
+      if (a.index >= m_ && a.index < m_full_) torque_rows_active_ = true;
+  result_.qp_status = r->status;
+  result_.certified = r->status == qp::Status::kSolved;
+  result_.iterations = iterations;
+  result_.kkt_residual = r->kkt.max();
+  result_.num_variables = n_;
+  result_.num_rows = result_.torque_rows_used ? m_full_ : m_;
+  for (int i = 0; i < scene.num_contacts; ++i) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    result_.force_W[ui] = x_.allFinite() ? Vec3(x_.segment<3>(3 * i)) : Vec3::Zero();
+  }
+  const VVector f = x_.allFinite() ? x_ : VVector::Zero(n_);
+  result_.wrench_achieved.noalias() = A_.lazyProduct(f);
+  result_.wrench_residual = (result_.wrench_achieved - scene.b).norm();
+  for (int i = 0; i < scene.num_contacts; ++i) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    result_.cone_margin_N[ui] = contact_margin(scene.contacts[ui], t1_[ui], t2_[ui], mu_eff_[ui], result_.force_W[ui]);
+  }
+  return result_;
+}
+
+}  // namespace steepwalk::control

@@ -1,0 +1,33 @@
+# tests for steepwalk::control (helper "control"); each ctest lists the requirement IDs of spec/drafts/control.yaml
+# it is evidence for.
+find_package(yaml-cpp REQUIRED)
+
+steepwalk_add_test(control_grf_properties
+  SOURCES control_grf_properties_test.cpp
+  LIBS steepwalk::control steepwalk_testing
+  REQS SW-CTRL-004 SW-CTRL-005 SW-CTRL-006 SW-CTRL-007 SW-CTRL-008 SW-CTRL-010 SW-CTRL-018
+  LABELS control property
+  ENV "RC_PARAMS=seed=20261214 max_success=1000"
+  TIMEOUT 300)
+
+steepwalk_add_test(control_wbc
+  SOURCES control_wbc_test.cpp
+  LIBS steepwalk::control steepwalk_testing
+  REQS SW-CTRL-003 SW-CTRL-004 SW-CTRL-011 SW-CTRL-012 SW-CTRL-013 SW-CTRL-014 SW-CTRL-015 SW-CTRL-016
+       SW-CTRL-017 SW-CTRL-018 SW-CTRL-019 SW-CTRL-021
+  LABELS control unit realtime
+  TIMEOUT 120)
+
+steepwalk_add_test(control_config
+  SOURCES control_config_test.cpp
+  LIBS steepwalk::control steepwalk_testing
+  REQS SW-CTRL-001 SW-CTRL-002
+  LABELS control unit
+  TIMEOUT 60)
+
+steepwalk_add_test(control_groove
+  SOURCES control_groove_test.cpp
+  LIBS steepwalk::control steepwalk_testing
+  REQS SW-CTRL-005 SW-CTRL-009 SW-CTRL-010 SW-CTRL-020
+  LABELS control unit
+  TIMEOUT 120)
