@@ -834,3 +834,62 @@ requirements:
       test: the 50° groove with mu = 1 holds (slip < 1 mm), the single 50° plane with mu = 1 slides (slip > 5 cm),
       the keys are present, bad options exit 2.
     tests: [cli_sim_stand]
+
+  # Requirements drafted by helper "fastpath": the fixed-size fast path of Solver<12, 20> / Solver<9, 15>
+  # (src/qp/fastpath.hpp, issue 2 §3-§4). IDs SW-QP-080..099.
+  - id: SW-QP-080
+    statement: >-
+      The fixed instantiations Solver<12, 20> and Solver<9, 15> solve a problem of exactly MaxN variables and MaxM
+      rows on a fixed-size fast path (Cholesky of H, face search from the equalities and the previous active set,
+      fixed-size certificate) when Settings::use_fast_path is true (the default), and report it in
+      Result::fast_path; on the GRF problem file the fast path takes at least 2 400 of the 2 500 problems, cold and
+      warm. Any problem it does not certify (a non-positive or non-finite pivot, input that is not clean, a dependent
+      normal, more than 2·MaxN face changes, a certificate above 0.01·kkt_tolerance) is solved by the general path
+      from scratch.
+    source: >-
+      issue 2 §4 (fixed sizes; the active set changes on well under 1 % of ticks); ANCHORS.md "What the numbers say"
+    verification: >-
+      test — qp_solver_fastpath counts Result::fast_path over grf-groove-dev.qp, cold and warm (measured 2 493 and 2 496 of 2 500)
+    tests: [qp_solver_fastpath]
+  - id: SW-QP-081
+    statement: >-
+      The fast path returns the general path's optimum: on every problem of grf-groove-dev.qp (cold and warm, in
+      file order) and on random GRF-like problems (4 and 3 feet, friction pyramids in random contact frames, equality
+      and bound rows), both are kSolved and ‖x_fast − x_general‖∞ ≤ 2e-8·(1 + ‖x_general‖∞) (H's condition number
+      ≈ 3e7; measured ≤ 8.9e-9, with the fast path nearer xstar: 4.7e-9 vs 9.2e-9).
+    source: >-
+      issue 2 §3 ("the fast path ... must give the same answers"); strictly convex QP has a unique optimum and the
+      fast path accepts only a point that meets the KKT conditions
+    verification: >-
+      test — qp_solver_fastpath compares a fast-path solver with a use_fast_path = false solver on the whole GRF file and in a RapidCheck property
+    tests: [qp_solver_fastpath]
+  - id: SW-QP-082
+    statement: >-
+      The fast-path certificate is the definition of certificate.hpp computed from (problem, x, y, z) alone with
+      fixed sizes (kkt_residuals_fixed); on random inputs (random H, C, bounds of every kind including infinite ones,
+      multipliers of both signs and zero) each of the four residuals equals kkt_residuals() to 1e-12 relative and
+      +inf matches +inf.
+    source: >-
+      issue 2 §3-§4 ("The certificate is part of every solve ... the fast path must produce the same certificate")
+    verification: >-
+      test — qp_solver_fastpath property fast_certificate_equals_kkt_residuals (12/20 and 9/15)
+    tests: [qp_solver_fastpath]
+  - id: SW-QP-083
+    statement: >-
+      Inputs of the fast-path size that the fast path does not handle reach the general path and get its status and
+      message: NaN in H, inf in g, |C_kj| = 1e300, asymmetric H, lo > hi, NaN bound → invalid-input naming the value;
+      indefinite H → non-convex; an equality row stays on the fast path with the general path's answer.
+    source: >-
+      issue 2 §3 (bad input returns its status and message, never a crash)
+    verification: >-
+      test — qp_solver_fastpath case fast_size_bad_input_reaches_general_path
+    tests: [qp_solver_fastpath]
+  - id: SW-QP-084
+    statement: >-
+      The fast path allocates nothing: cold and warm solves of GRF problems on Solver<12, 20> and Solver<9, 15> that
+      take the fast path make no operator new/delete call (and no malloc/free in builds without sanitizers).
+    source: >-
+      issue 2 §3 (allocate nothing after construction)
+    verification: >-
+      test — qp_solver_fastpath case fast_path_allocates_nothing with AllocationGuard
+    tests: [qp_solver_fastpath]

@@ -38,6 +38,10 @@
 // kept when its certificate is better. The step x_{k+1} − x_k is tested as an unbounded ray with
 // check_unbounded_ray() (for an unbounded problem the prox steps line up with the ray).
 //
+// Fast path: Solver<12, 20> and Solver<9, 15> first try the fixed-size path of fastpath.hpp on problems of exactly
+// their size (Settings::use_fast_path); it certifies the same optimum or returns without publishing anything, and
+// the method above then runs from scratch.
+//
 // Iteration limit: Settings::max_iterations, or when 0 the automatic 50·(n + m) + 1000 active-set iterations
 // (additions + drops) per solve, all outer iterations included — about 25× the n + m additions a cold start
 // can need, so it only stops genuine cycling.
@@ -48,10 +52,13 @@
 // allocates.
 #include <steepwalk/qp/solver.hpp>
 
+#include "fastpath.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -179,6 +186,10 @@ struct Solver<MaxN, MaxM>::Workspace {
   MatKkt K;
   VecKkt kb, ksol;
   IntKkt pcol;  // column permutation of the complete-pivoting LU
+  // The fixed-size fast path (fastpath.hpp); unused (and 1×1) in the dynamic instantiation.
+  using Fast = detail::FastPath<(kDynamic ? 1 : MaxN), (kDynamic ? 1 : MaxM)>;
+  Fast fast;
+  detail::FastAnswer<(kDynamic ? 1 : MaxN), (kDynamic ? 1 : MaxM)> fast_answer{};
   double d_norm2 = 0.0, d2_norm2 = 0.0;
   bool dependent = false;
 
@@ -859,7 +870,54 @@ struct Solver<MaxN, MaxM>::Workspace {
   }
 
   // ---- solve ------------------------------------------------------------------------------------------------
+  // The fast path for problems of exactly MaxN × MaxM (fastpath.hpp). False: not taken, nothing published, the
+  // general path below runs from scratch.
+  bool solve_fast(const ProblemView& pv, bool warm_start) noexcept {
+    if constexpr (kDynamic) {
+      return false;
+    } else {
+      if (!settings.use_fast_path || pv.n() != MaxN || pv.m() != MaxM || pv.H.rows() != MaxN ||
+          pv.H.cols() != MaxN || pv.C.cols() != MaxN || pv.lo.size() != MaxM || pv.hi.size() != MaxM ||
+          pv.xlo.size() != MaxN || pv.xhi.size() != MaxN) {
+        return false;
+      }
+      const bool warm_used = warm_start && have_warm;
+      if (!fast.solve(pv, settings, warm_used ? warm.data() : nullptr, warm_used ? warm_count : 0, fast_answer)) {
+        return false;
+      }
+      const auto& a = fast_answer;
+      result = Result{};
+      n = MaxN;
+      m = MaxM;
+      Vector& xo = x_out.sized(n);
+      RowVector& yo = y_out.sized(m);
+      Vector& zo = z_out.sized(n);
+      for (int i = 0; i < MaxN; ++i) xo(i) = a.x[i], zo(i) = a.z[i];
+      for (int k = 0; k < MaxM; ++k) yo(k) = a.y[k];
+      dir_out.sized(n).setZero();
+      for (int i = 0; i < a.active_count; ++i) {
+        active_out[static_cast<std::size_t>(i)] = a.active[i];
+        warm[static_cast<std::size_t>(i)] = a.active[i];
+      }
+      active_out_count = a.active_count;
+      warm_count = a.active_count;
+      have_warm = true;
+      result.status = Status::kSolved;
+      result.objective = a.objective;
+      result.kkt = a.kkt;
+      result.iterations = a.iterations;
+      result.active_count = a.active_count;
+      result.warm_started = warm_used;
+      result.fast_path = true;
+      // A constant message: the figures are in the Result itself (no formatting on the real-time path).
+      static constexpr char kMessage[] = "solved (fast path): kkt <= 0.01 * kkt_tolerance";
+      std::memcpy(result.message.data(), kMessage, sizeof(kMessage));
+      return true;
+    }
+  }
+
   const Result& solve(const ProblemView& pv, bool warm_start) noexcept {
+    if (solve_fast(pv, warm_start)) return result;
     result = Result{};
     result.status = Status::kInvalidInput;
     p = &pv;

@@ -45,3 +45,16 @@ steepwalk_add_test(qp_certificate_unit
   REQS SW-QP-002 SW-QP-003 SW-QP-006 SW-QP-012
   LABELS qp unit
   TIMEOUT 60)
+
+# ---- begin: qp_solver_fastpath (owned by helper "fastpath"; src/qp/fastpath.hpp) ----
+steepwalk_add_test(qp_solver_fastpath
+  SOURCES test_solver_fastpath.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-080 SW-QP-081 SW-QP-082 SW-QP-083 SW-QP-084
+  LABELS qp unit property realtime
+  ENV "RC_PARAMS=seed=20261214 max_success=300"
+  TIMEOUT 300)
+# The fast path's internal header, and the GRF problems for the whole-file comparison.
+target_include_directories(qp_solver_fastpath PRIVATE ${PROJECT_SOURCE_DIR}/src/qp)
+target_compile_definitions(qp_solver_fastpath PRIVATE STEEPWALK_GRF_FILE="${STEEPWALK_SHARED_DIR}/qp/grf-groove-dev.qp")
+# ---- end: qp_solver_fastpath ----

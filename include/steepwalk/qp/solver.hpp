@@ -46,6 +46,10 @@ struct Settings {
   double symmetry_tolerance = 1e-9;   ///< |H_ij − H_ji| ≤ tol · (1 + ‖H‖max), else invalid-input
   int max_iterations = 0;             ///< active-set iterations per solve; 0 = automatic (documented in solver.cpp)
   int max_outer_iterations = 200;     ///< proximal-point outer iterations for semidefinite H
+  /// Fixed instantiations only: try the fixed-size fast path (src/qp/fastpath.hpp) when n == MaxN and m == MaxM.
+  /// It returns the same optimum and certificate as the general path, or hands the problem to it. false: always
+  /// the general path (for comparisons).
+  bool use_fast_path = true;
 };
 
 /// Everything a caller needs to judge one solve. Always fully written by solve().
@@ -59,6 +63,7 @@ struct Result {
   bool warm_started = false;     ///< the solve started from a previous active set
   double min_eigenvalue = 0.0;   ///< for kNonConvex: the offending eigenvalue of H; otherwise 0
   std::array<char, 256> message{};  ///< NUL-terminated, human-readable, names offending values
+  bool fast_path = false;        ///< the answer came from the fixed-size fast path (Settings::use_fast_path)
 };
 
 /// Dense dual active-set solver (see src/qp/solver.cpp for the algorithm). MaxN/MaxM = Eigen::Dynamic gives a
