@@ -3,6 +3,8 @@
 // allocate (no Eigen temporaries) and must not throw. Any non-finite input or wrong size gives +inf residuals.
 #include <steepwalk/qp/certificate.hpp>
 
+#include "kkt_terms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -113,7 +115,6 @@ KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::V
   // H, g and C are not scanned separately (this runs on every solve): a non-finite entry makes some product
   // below non-finite (inf·0 = NaN included), which `finite` records.
   bool finite = true;
-  const auto present = [infinity](double b) { return std::abs(b) < infinity; };
 
   // Stationarity H x + g + Cᵀy + z = 0, scaled by the largest of its terms.
   double stat = 0.0, hx_norm = 0.0, cty_norm = 0.0, g_norm = 0.0, z_norm = 0.0;
@@ -133,43 +134,19 @@ KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::V
   for (Index k = 0; k < m; ++k) yz_norm = std::max(yz_norm, std::abs(y(k)));
 
   // One pass over rows then bounds: (value, lo, hi, multiplier).
-  double cx_norm = 0.0, viol = 0.0, wrong = 0.0, comp = 0.0;
-  const auto visit = [&](double v, double lo, double hi, double mult) {
-    if (present(lo)) viol = std::max(viol, lo - v);
-    if (present(hi)) viol = std::max(viol, v - hi);
-    if (mult > 0.0) {
-      if (present(hi)) {
-        comp = std::max(comp, mult * std::abs(hi - v));
-      } else {
-        wrong = std::max(wrong, mult);
-        comp = kInf;
-      }
-    } else if (mult < 0.0) {
-      if (present(lo)) {
-        comp = std::max(comp, -mult * std::abs(v - lo));
-      } else {
-        wrong = std::max(wrong, -mult);
-        comp = kInf;
-      }
-    }
-  };
+  double cx_norm = 0.0;
+  detail::BoundTerms terms{infinity};
   if (m > 0) {
     for_each_product(p.C, x, [&](Index k, double cx) {
       finite = finite && std::isfinite(cx);
       cx_norm = std::max(cx_norm, std::abs(cx));
-      visit(cx, p.lo(k), p.hi(k), y(k));
+      terms.visit(cx, p.lo(k), p.hi(k), y(k));
     });
   }
-  for (Index j = 0; j < n; ++j) visit(x(j), p.xlo(j), p.xhi(j), z(j));
+  for (Index j = 0; j < n; ++j) terms.visit(x(j), p.xlo(j), p.xhi(j), z(j));
   if (!finite) return bad;
-
-  const double primal_scale = 1.0 + std::max(cx_norm, x_norm);
-  KktResiduals r;
-  r.stationarity = finite_or_inf(stat / (1.0 + std::max({hx_norm, g_norm, cty_norm, z_norm})));
-  r.primal = finite_or_inf(viol / primal_scale);
-  r.dual_sign = finite_or_inf(wrong / (1.0 + yz_norm));
-  r.complementarity = finite_or_inf(comp / ((1.0 + yz_norm) * primal_scale));
-  return r;
+  return detail::scaled_residuals(stat, std::max({hx_norm, g_norm, cty_norm, z_norm}), terms,
+                                  1.0 + std::max(cx_norm, x_norm), yz_norm);
 }
 
 FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& y,

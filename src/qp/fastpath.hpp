@@ -23,6 +23,8 @@
 #include <steepwalk/qp/problem.hpp>
 #include <steepwalk/qp/solver.hpp>
 
+#include "kkt_terms.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -73,7 +75,6 @@ KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const do
     nonfinite += x[j] * 0.0 + z[j] * 0.0;
   }
   if (nan_bound != 0 || nonfinite != 0.0) return bad;
-  const auto present = [infinity](double b) { return std::abs(b) < infinity; };
 
   // The three products with fixed sizes (vectorised by Eigen; same sums as kkt_residuals(), order may differ by
   // round-off).
@@ -102,42 +103,17 @@ KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const do
   double yz_norm = z_norm;
   for (int k = 0; k < M; ++k) yz_norm = std::max(yz_norm, std::abs(y[k]));
 
-  double cx_norm = 0.0, viol = 0.0, wrong = 0.0, comp = 0.0;
-  const auto visit = [&](double v, double lo, double hi, double mult) {
-    if (present(lo)) viol = std::max(viol, lo - v);
-    if (present(hi)) viol = std::max(viol, v - hi);
-    if (mult > 0.0) {
-      if (present(hi)) {
-        comp = std::max(comp, mult * std::abs(hi - v));
-      } else {
-        wrong = std::max(wrong, mult);
-        comp = kInf;
-      }
-    } else if (mult < 0.0) {
-      if (present(lo)) {
-        comp = std::max(comp, -mult * std::abs(v - lo));
-      } else {
-        wrong = std::max(wrong, -mult);
-        comp = kInf;
-      }
-    }
-  };
+  double cx_norm = 0.0;
+  BoundTerms terms{infinity};
   for (int k = 0; k < M; ++k) {
     nonfinite += cx[k] * 0.0;
     cx_norm = std::max(cx_norm, std::abs(cx[k]));
-    visit(cx[k], r.lo[k], r.hi[k], y[k]);
+    terms.visit(cx[k], r.lo[k], r.hi[k], y[k]);
   }
-  for (int j = 0; j < N; ++j) visit(x[j], r.xlo[j], r.xhi[j], z[j]);
+  for (int j = 0; j < N; ++j) terms.visit(x[j], r.xlo[j], r.xhi[j], z[j]);
   if (nonfinite != 0.0) return bad;
-
-  const auto finite_or_inf = [](double v) { return std::isnan(v) ? kInf : v; };
-  const double primal_scale = 1.0 + std::max(cx_norm, x_norm);
-  KktResiduals out;
-  out.stationarity = finite_or_inf(stat / (1.0 + std::max(std::max(hx_norm, g_norm), std::max(cty_norm, z_norm))));
-  out.primal = finite_or_inf(viol / primal_scale);
-  out.dual_sign = finite_or_inf(wrong / (1.0 + yz_norm));
-  out.complementarity = finite_or_inf(comp / ((1.0 + yz_norm) * primal_scale));
-  return out;
+  return scaled_residuals(stat, std::max(std::max(hx_norm, g_norm), std::max(cty_norm, z_norm)), terms,
+                          1.0 + std::max(cx_norm, x_norm), yz_norm);
 }
 
 /// The fast path's answer, written only when solve() returns true.

@@ -1,0 +1,59 @@
+// Internal: the row/bound terms and the scaling of the KKT residuals defined in certificate.hpp, shared by
+// kkt_residuals() (certificate.cpp, any size) and kkt_residuals_fixed() (fastpath.hpp, the GRF sizes), so that the
+// two certificates are one definition.
+#pragma once
+
+#include <steepwalk/qp/certificate.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace steepwalk::qp::detail {
+
+/// Accumulates, over rows (value C_k x, lo_k, hi_k, y_k) and bounds (x_j, xlo_j, xhi_j, z_j), the largest primal
+/// violation, the largest wrong-sign multiplier and the largest complementarity product (+inf when a multiplier
+/// pushes against an absent bound).
+struct BoundTerms {
+  double infinity;
+  double viol = 0.0;
+  double wrong = 0.0;
+  double comp = 0.0;
+
+  [[nodiscard]] bool present(double b) const noexcept { return std::abs(b) < infinity; }
+
+  void visit(double v, double lo, double hi, double mult) noexcept {
+    if (present(lo)) viol = std::max(viol, lo - v);
+    if (present(hi)) viol = std::max(viol, v - hi);
+    if (mult > 0.0) {
+      if (present(hi)) {
+        comp = std::max(comp, mult * std::abs(hi - v));
+      } else {
+        wrong = std::max(wrong, mult);
+        comp = std::numeric_limits<double>::infinity();
+      }
+    } else if (mult < 0.0) {
+      if (present(lo)) {
+        comp = std::max(comp, -mult * std::abs(v - lo));
+      } else {
+        wrong = std::max(wrong, -mult);
+        comp = std::numeric_limits<double>::infinity();
+      }
+    }
+  }
+};
+
+/// The four scaled residuals of certificate.hpp from the raw terms: stat = ‖Hx + g + Cᵀy + z‖∞, stat_scale =
+/// max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖), primal_scale = 1 + max(‖Cx‖, ‖x‖), yz_norm = ‖(y, z)‖∞. NaN becomes +inf.
+[[nodiscard]] inline KktResiduals scaled_residuals(double stat, double stat_scale, const BoundTerms& b,
+                                                   double primal_scale, double yz_norm) noexcept {
+  const auto finite_or_inf = [](double v) { return std::isnan(v) ? std::numeric_limits<double>::infinity() : v; };
+  KktResiduals r;
+  r.stationarity = finite_or_inf(stat / (1.0 + stat_scale));
+  r.primal = finite_or_inf(b.viol / primal_scale);
+  r.dual_sign = finite_or_inf(b.wrong / (1.0 + yz_norm));
+  r.complementarity = finite_or_inf(b.comp / ((1.0 + yz_norm) * primal_scale));
+  return r;
+}
+
+}  // namespace steepwalk::qp::detail
