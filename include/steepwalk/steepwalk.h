@@ -23,11 +23,11 @@ extern "C" {
 
 /** Outcome of a call. Negative values are errors of the call itself. */
 typedef enum sw_status {
-  SW_OK = 0,                   /**< nominal */
-  SW_DEGRADED = 1,             /**< holding stance, gait halted (e.g. QP fallback in use) */
-  SW_SAFE_STOP = 2,            /**< damping only or latched safe stop; see sw_command.faults */
-  SW_ERR_INVALID_ARGUMENT = -1,/**< NULL pointer, non-finite or out-of-range input */
-  SW_ERR_NOT_READY = -2        /**< e.g. sw_step before sw_set_terrain succeeded */
+  SW_OK = 0,                    /**< nominal */
+  SW_DEGRADED = 1,              /**< holding stance, gait halted (e.g. QP fallback in use) */
+  SW_SAFE_STOP = 2,             /**< damping only or latched safe stop; see sw_command.faults */
+  SW_ERR_INVALID_ARGUMENT = -1, /**< NULL pointer, non-finite or out-of-range input */
+  SW_ERR_NOT_READY = -2         /**< e.g. sw_step before sw_set_terrain succeeded */
 } sw_status;
 
 /** Phase of the static walk (Sec. 3, Fig. 4). */
@@ -42,7 +42,7 @@ typedef enum sw_phase {
 
 /** One frame of the robot's sensors. */
 typedef struct sw_sensors {
-  double time_s;            /**< monotonic */
+  double time_s; /**< monotonic */
   double q_rad[12];
   double qd_rad_s[12];
   double tau_Nm[12];        /**< measured joint torques */
@@ -85,7 +85,8 @@ int32_t sw_abi_version(void);
 sw_controller* sw_create(const char* config_path /* NULL: built-in defaults */, char* error, size_t error_len);
 void sw_destroy(sw_controller* c);
 int32_t sw_set_terrain(sw_controller* c, const sw_terrain* t);
-int32_t sw_walk(sw_controller* c, double distance_m); /* walk forward (+x of the heading at start) this far, then stand */
+int32_t sw_walk(sw_controller* c,
+                double distance_m); /* walk forward (+x of the heading at start) this far, then stand */
 int32_t sw_step(sw_controller* c, const sw_sensors* s, sw_command* out); /* call at 1 kHz */
 int32_t sw_get_telemetry(const sw_controller* c, sw_telemetry* out);
 const char* sw_status_name(int32_t status);

@@ -30,9 +30,7 @@ void print_main_usage(std::FILE* out) {
   std::fputs("\n'steepwalk <command> --help' describes one command.\n", out);
 }
 
-void print_usage(const Command& c, std::FILE* out) {
-  std::fwrite(c.usage.data(), 1, c.usage.size(), out);
-}
+void print_usage(const Command& c, std::FILE* out) { std::fwrite(c.usage.data(), 1, c.usage.size(), out); }
 
 int run(const std::vector<std::string_view>& args) {
   if (args.empty()) {

@@ -40,7 +40,8 @@ const std::string_view kQpUsage =
     "        name, status, objective (1/2 x'Hx + g'x + c0), kkt (largest scaled KKT residual), stationarity,\n"
     "        primal, dual_sign, complementarity, iterations, outer_iterations, active (active-set size),\n"
     "        warm_started, solve_ns, n, m; obj_err = |f - f(xstar)|/(1 + |f(xstar)|) and\n"
-    "        x_err = |x - xstar|_inf/(1 + |xstar|_inf) when the file gives xstar, fstar_err = |f - fstar|/(1 + |fstar|)\n"
+    "        x_err = |x - xstar|_inf/(1 + |xstar|_inf) when the file gives xstar, fstar_err = |f - fstar|/(1 + "
+    "|fstar|)\n"
     "        when it gives fstar; seq and step when given; message unless solved; x (the answer, %.17g).\n"
     "        Non-finite numbers print as null.\n"
     "        A summary goes to stderr.\n"
@@ -320,8 +321,8 @@ int run_solve(Args args) {
     if (p.xstar) {
       const double f_ref = p.objective(*p.xstar);
       const double obj_err = std::abs(f - f_ref) / (1.0 + std::abs(f_ref));
-      const double x_err = x_ok ? (x - *p.xstar).lpNorm<Eigen::Infinity>() / (1.0 + p.xstar->lpNorm<Eigen::Infinity>())
-                                : std::nan("");
+      const double x_err =
+          x_ok ? (x - *p.xstar).lpNorm<Eigen::Infinity>() / (1.0 + p.xstar->lpNorm<Eigen::Infinity>()) : std::nan("");
       j.num("obj_err", obj_err, "%.3e").num("x_err", x_err, "%.3e");
       worst_obj.add(obj_err, p);
       worst_x.add(x_err, p);
@@ -337,8 +338,8 @@ int run_solve(Args args) {
     std::string xs = "[";
     for (Eigen::Index i = 0; x_ok && i < x.size(); ++i) {
       char buf[40];
-      const int len = std::isfinite(x(i)) ? std::snprintf(buf, sizeof buf, "%.17g", x(i))
-                                          : std::snprintf(buf, sizeof buf, "null");
+      const int len =
+          std::isfinite(x(i)) ? std::snprintf(buf, sizeof buf, "%.17g", x(i)) : std::snprintf(buf, sizeof buf, "null");
       if (i > 0) xs += ',';
       xs.append(buf, static_cast<std::size_t>(len));
     }
@@ -394,14 +395,17 @@ void add_timings(JsonLine& j, std::vector<std::int64_t>& ns, bool timed) {
     return;
   }
   const TimingSummary s = summarise(ns);
-  j.integer("median_ns", s.median).integer("p99_ns", s.p99).num("mean_ns", s.mean, "%.1f").integer("min_ns", s.min)
+  j.integer("median_ns", s.median)
+      .integer("p99_ns", s.p99)
+      .num("mean_ns", s.mean, "%.1f")
+      .integer("min_ns", s.min)
       .integer("max_ns", s.max);
 }
 
 // The sweep that callgrind measures. kTimed = false leaves out the clock reads (--no-timing).
 template <bool kTimed>
-std::int64_t sweep(SolverBank& bank, const std::vector<qp::ProblemView>& views, long reps, bool warm,
-                   std::int64_t* ns, std::uint8_t* failed) noexcept {
+std::int64_t sweep(SolverBank& bank, const std::vector<qp::ProblemView>& views, long reps, bool warm, std::int64_t* ns,
+                   std::uint8_t* failed) noexcept {
   std::int64_t failures = 0;
   std::size_t k = 0;
   // The solver promises not to allocate: let Eigen's runtime check (EIGEN_RUNTIME_NO_MALLOC, asserts in Debug and
@@ -464,9 +468,8 @@ int run_bench(Args args) {
       const bool continues = prev != nullptr && p.seq >= 0 && prev->seq == p.seq && p.step == prev->step + 1;
       group = continues ? 1 : 2;
     }
-    const auto it = std::find_if(classes.begin(), classes.end(), [&](const Class& c) {
-      return c.n == p.n() && c.m == p.m() && c.group == group;
-    });
+    const auto it = std::find_if(classes.begin(), classes.end(),
+                                 [&](const Class& c) { return c.n == p.n() && c.m == p.m() && c.group == group; });
     class_of[i] = static_cast<std::size_t>(it - classes.begin());
     if (it == classes.end()) classes.push_back(Class{p.n(), p.m(), group});
   }
@@ -519,9 +522,9 @@ int run_bench(Args args) {
   std::fwrite(line.data(), 1, line.size(), stdout);
   std::fputc('\n', stdout);
 
-  std::fprintf(stderr, "steepwalk qp bench: %s: %zu problems x %ld reps = %zu solves (%s, %s solver), %" PRId64
-               " not solved", o.file.c_str(), selected.size(), o.reps, solves, o.warm ? "warm" : "cold",
-               bank.description().c_str(), failures);
+  std::fprintf(
+      stderr, "steepwalk qp bench: %s: %zu problems x %ld reps = %zu solves (%s, %s solver), %" PRId64 " not solved",
+      o.file.c_str(), selected.size(), o.reps, solves, o.warm ? "warm" : "cold", bank.description().c_str(), failures);
   if (o.timing) {
     std::vector<std::int64_t> copy = ns;
     const TimingSummary s = summarise(copy);

@@ -43,9 +43,9 @@ struct Range {
     return std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
   }
 };
-constexpr Range kPositive{0.0, kInf, true, true};          // (0, inf)
-constexpr Range kNonNegative{0.0, kInf, false, true};      // [0, inf)
-constexpr Range kPositiveOrInf{0.0, kInf, true, false};    // (0, inf]
+constexpr Range kPositive{0.0, kInf, true, true};        // (0, inf)
+constexpr Range kNonNegative{0.0, kInf, false, true};    // [0, inf)
+constexpr Range kPositiveOrInf{0.0, kInf, true, false};  // (0, inf]
 
 [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& allowed) {
   throw std::invalid_argument("ControllerConfig: " + key + " = " + value + " is out of range; allowed: " + allowed);
@@ -232,17 +232,22 @@ std::string key_list() {
 
 const char* regularization_name(Regularization r) noexcept {
   switch (r) {
-    case Regularization::kForceNorm: return "force_norm";
-    case Regularization::kTorqueMin: return "torque_min";
-    case Regularization::kNormalAlignment: return "normal_alignment";
+    case Regularization::kForceNorm:
+      return "force_norm";
+    case Regularization::kTorqueMin:
+      return "torque_min";
+    case Regularization::kNormalAlignment:
+      return "normal_alignment";
   }
   return "unknown";
 }
 
 const char* friction_pyramid_name(FrictionPyramid p) noexcept {
   switch (p) {
-    case FrictionPyramid::kCircumscribed: return "circumscribed";
-    case FrictionPyramid::kInscribed: return "inscribed";
+    case FrictionPyramid::kCircumscribed:
+      return "circumscribed";
+    case FrictionPyramid::kInscribed:
+      return "inscribed";
   }
   return "unknown";
 }
@@ -278,8 +283,8 @@ void ControllerConfig::validate() const {
       for (int c = r + 1; c < 3; ++c)
         if (std::abs(I(r, c) - I(c, r)) > 1e-9 * (1.0 + I.cwiseAbs().maxCoeff()))
           fail("inertia_B[" + std::to_string(r) + "][" + std::to_string(c) + "]", num(I(r, c)),
-               "a symmetric matrix (inertia_B[" + std::to_string(c) + "][" + std::to_string(r) + "] = " +
-                   num(I(c, r)) + ")");
+               "a symmetric matrix (inertia_B[" + std::to_string(c) + "][" + std::to_string(r) + "] = " + num(I(c, r)) +
+                   ")");
     const Eigen::SelfAdjointEigenSolver<Mat3> eig(I, Eigen::EigenvaluesOnly);
     if (!(eig.eigenvalues()[0] > 0.0))
       fail("inertia_B", "a matrix with smallest eigenvalue " + num(eig.eigenvalues()[0]),

@@ -28,9 +28,12 @@ Vec3 leg_vec(const JointVector& v, int leg) noexcept { return v.segment<3>(3 * l
 
 const char* tick_status_name(TickStatus s) noexcept {
   switch (s) {
-    case TickStatus::kOk: return "ok";
-    case TickStatus::kDegraded: return "degraded";
-    case TickStatus::kInvalidInput: return "invalid-input";
+    case TickStatus::kOk:
+      return "ok";
+    case TickStatus::kDegraded:
+      return "degraded";
+    case TickStatus::kInvalidInput:
+      return "invalid-input";
   }
   return "unknown";
 }
@@ -334,8 +337,8 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
       out.tau_ff.segment<3>(3 * leg) = -jacobian_W_[u].transpose() * out.grf_W[u];
       // Sec. 3.1 references in closed form, then IK.
       const Vec3 p_B = stance_foot_reference_B(anchor_W_[u], in.desired.com_W, in.desired.R_WB, com_offset_B_);
-      const Vec3 v_B = stance_foot_velocity_B(anchor_W_[u], in.desired.com_W, in.desired.com_vel_W,
-                                              in.desired.R_WB, in.desired.omega_W);
+      const Vec3 v_B = stance_foot_velocity_B(anchor_W_[u], in.desired.com_W, in.desired.com_vel_W, in.desired.R_WB,
+                                              in.desired.omega_W);
       Vec3 q_ref = q_leg;
       const model::HyqModel::IkStatus ik = model_.inverse_kinematics(l, p_B, q_ref);
       Vec3 qd_ref = Vec3::Zero();

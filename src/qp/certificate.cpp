@@ -53,7 +53,8 @@ bool data_ok(const ProblemView& p) noexcept {
          no_nan(p.xlo) && no_nan(p.xhi);
 }
 
-double row_dot(const Eigen::Ref<const Eigen::MatrixXd>& a, Index i, const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
+double row_dot(const Eigen::Ref<const Eigen::MatrixXd>& a, Index i,
+               const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
   double s = 0.0;
   for (Index j = 0; j < v.size(); ++j) s += a(i, j) * v(j);
   return s;

@@ -44,8 +44,15 @@ struct RawProblem {
   const double* xlo;
   const double* xhi;
   explicit RawProblem(const ProblemView& p) noexcept
-      : H(p.H.data()), hs(p.H.outerStride()), g(p.g.data()), C(p.C.data()), cs(p.C.outerStride()),
-        lo(p.lo.data()), hi(p.hi.data()), xlo(p.xlo.data()), xhi(p.xhi.data()) {}
+      : H(p.H.data()),
+        hs(p.H.outerStride()),
+        g(p.g.data()),
+        C(p.C.data()),
+        cs(p.C.outerStride()),
+        lo(p.lo.data()),
+        hi(p.hi.data()),
+        xlo(p.xlo.data()),
+        xhi(p.xhi.data()) {}
   [[nodiscard]] double h(int i, int j) const noexcept { return H[i + j * hs]; }
   [[nodiscard]] double c(int k, int j) const noexcept { return C[k + j * cs]; }
 };
@@ -176,7 +183,7 @@ class FastPath {
       double sigma = 0.0;
       if (warm[w].side == Side::kLower && std::abs(lo) < s.infinity) sigma = 1.0;
       if (warm[w].side == Side::kUpper && std::abs(hi) < s.infinity) sigma = -1.0;
-      if (sigma == 0.0 || lo == hi) continue;  // equalities are in W already
+      if (sigma == 0.0 || lo == hi) continue;                    // equalities are in W already
       if (add(r, k, sigma, sigma > 0 ? lo : -hi)) ++iterations;  // dependent warm rows are skipped, as in core()
     }
     for (int step = 0;; ++step) {
@@ -254,7 +261,10 @@ class FastPath {
     if (bad != 0 || !std::isfinite(csum) || !(C.cwiseAbs().maxCoeff() <= big)) return false;
     const double inf = s.infinity;
     // A bound passes when it is absent (|b| ≥ infinity, NaN excluded) or within max_magnitude.
-    const auto bound_ok = [inf, big](double v) { const double a = std::abs(v); return a >= inf || a <= big; };
+    const auto bound_ok = [inf, big](double v) {
+      const double a = std::abs(v);
+      return a >= inf || a <= big;
+    };
     const auto pair_ok = [&](double lo, double hi) {
       if (!bound_ok(lo) || !bound_ok(hi)) return false;
       const bool lp = std::abs(lo) < inf, hp = std::abs(hi) < inf;
@@ -437,18 +447,18 @@ class FastPath {
     return inv_norm_[k];
   }
 
-  double lc_[N][N] = {};      // Cholesky factor L, column-major: lc_[j][i] = L(i, j), i ≥ j
-  double inv_diag_[N] = {};   // 1 / L_ii
-  double max_diag_ = 0.0;     // max H_ii
-  double t_[N] = {};          // −L⁻¹g
+  double lc_[N][N] = {};     // Cholesky factor L, column-major: lc_[j][i] = L(i, j), i ≥ j
+  double inv_diag_[N] = {};  // 1 / L_ii
+  double max_diag_ = 0.0;    // max H_ii
+  double t_[N] = {};         // −L⁻¹g
   double x_[N] = {};
-  double v_[N][N] = {};       // v_[i] = L⁻¹ a_i for working-set position i
-  double g_[N][N] = {};       // Cholesky factor of VᵀV, row-major, lower triangle
-  double rhs_[N] = {};        // b_i − a_iᵀx₀
-  double u_[N] = {};          // multipliers of the working set (≥ 0 at the optimum)
+  double v_[N][N] = {};  // v_[i] = L⁻¹ a_i for working-set position i
+  double g_[N][N] = {};  // Cholesky factor of VᵀV, row-major, lower triangle
+  double rhs_[N] = {};   // b_i − a_iᵀx₀
+  double u_[N] = {};     // multipliers of the working set (≥ 0 at the optimum)
   double sigma_[N] = {};
   int k_[N] = {};
-  std::int8_t eq_[N] = {};    // working-set position holds an equality (never dropped, multiplier of any sign)
+  std::int8_t eq_[N] = {};  // working-set position holds an equality (never dropped, multiplier of any sign)
   int q_ = 0;
   std::int8_t in_w_[N + M] = {};
   double inv_norm_[M] = {};

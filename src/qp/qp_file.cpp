@@ -85,8 +85,9 @@ class Parser {
 
     // Optional keys, each at most once and in this order, then `end`.
     static constexpr std::string_view kOptional[] = {"c0", "fstar", "xstar", "seq", "end"};
-    static constexpr const char* kExpected[] = {"'c0', 'fstar', 'xstar', 'seq' or 'end'", "'fstar', 'xstar', 'seq' or 'end'",
-                                                "'xstar', 'seq' or 'end'", "'seq' or 'end'", "'end'"};
+    static constexpr const char* kExpected[] = {"'c0', 'fstar', 'xstar', 'seq' or 'end'",
+                                                "'fstar', 'xstar', 'seq' or 'end'", "'xstar', 'seq' or 'end'",
+                                                "'seq' or 'end'", "'end'"};
     std::size_t first_allowed = 0;
     for (;;) {
       const std::string_view key = next();
@@ -131,7 +132,9 @@ class Parser {
     return text_.substr(start, pos_ - start);
   }
 
-  static bool is_space(char c) noexcept { return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+  static bool is_space(char c) noexcept {
+    return c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+  }
 
   void expect_keyword(std::string_view keyword) {
     const std::string_view tok = next();
@@ -225,7 +228,9 @@ class Parser {
     // End of file is reported on the last line that holds anything, not on the empty "line" after a final newline.
     const std::size_t last = text_.find_last_not_of(" \t\r\n\f\v");
     const int line =
-        last == std::string_view::npos ? 1 : 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(last), '\n'));
+        last == std::string_view::npos
+            ? 1
+            : 1 + static_cast<int>(std::count(text_.begin(), text_.begin() + static_cast<std::ptrdiff_t>(last), '\n'));
     throw ParseError(name_, line, "expected " + expected + ", got end of file");
   }
   [[noreturn]] void fail(const std::string& expected, std::string_view tok) const {
@@ -285,10 +290,11 @@ void check_writable(const Problem& p) {
   }
   if (n <= 0) bad("n = " + std::to_string(n) + " (must be positive)");
   if (p.H.rows() != n || p.H.cols() != n) {
-    bad("H is " + std::to_string(p.H.rows()) + "x" + std::to_string(p.H.cols()) + ", expected n x n = " +
-        std::to_string(n) + "x" + std::to_string(n));
+    bad("H is " + std::to_string(p.H.rows()) + "x" + std::to_string(p.H.cols()) +
+        ", expected n x n = " + std::to_string(n) + "x" + std::to_string(n));
   }
-  if (p.C.cols() != n && m > 0) bad("C has " + std::to_string(p.C.cols()) + " columns, expected n = " + std::to_string(n));
+  if (p.C.cols() != n && m > 0)
+    bad("C has " + std::to_string(p.C.cols()) + " columns, expected n = " + std::to_string(n));
   if (p.lo.size() != m || p.hi.size() != m) bad("lo/hi sizes differ from m = " + std::to_string(m));
   if (p.xlo.size() != n || p.xhi.size() != n) bad("xlo/xhi sizes differ from n = " + std::to_string(n));
   if (p.xstar && p.xstar->size() != n) bad("xstar has " + std::to_string(p.xstar->size()) + " entries, expected n");

@@ -131,13 +131,20 @@ void write_message(std::array<char, 256>& buf, const char* fmt, ...) noexcept {
 
 const char* status_name(Status s) noexcept {
   switch (s) {
-    case Status::kSolved: return "solved";
-    case Status::kSolvedInaccurate: return "solved-inaccurate";
-    case Status::kPrimalInfeasible: return "primal-infeasible";
-    case Status::kUnbounded: return "unbounded";
-    case Status::kNonConvex: return "non-convex";
-    case Status::kMaxIterations: return "max-iterations";
-    case Status::kInvalidInput: return "invalid-input";
+    case Status::kSolved:
+      return "solved";
+    case Status::kSolvedInaccurate:
+      return "solved-inaccurate";
+    case Status::kPrimalInfeasible:
+      return "primal-infeasible";
+    case Status::kUnbounded:
+      return "unbounded";
+    case Status::kNonConvex:
+      return "non-convex";
+    case Status::kMaxIterations:
+      return "max-iterations";
+    case Status::kInvalidInput:
+      return "invalid-input";
   }
   return "unknown";
 }
@@ -173,7 +180,7 @@ struct Solver<MaxN, MaxM>::Workspace {
   // Per-solve state (blocks of the capacity-sized buffers).
   const ProblemView* p = nullptr;
   Index n = 0, m = 0;
-  int q = 0;  // active set size
+  int q = 0;          // active set size
   int set_aside = 0;  // constraints marked pos = −3 (dependent and satisfied to round-off at a degenerate vertex)
   int iterations = 0, iteration_limit = 0;
   Mat L, J, R, A;
@@ -795,8 +802,10 @@ struct Solver<MaxN, MaxM>::Workspace {
     if (mm > 0 && pv.C.cols() != nn) {
       return write_message(msg, "invalid-input: C has %td columns but n = %td", pv.C.cols(), nn), false;
     }
-    if (pv.lo.size() != mm) return write_message(msg, "invalid-input: lo has %td entries but m = %td", pv.lo.size(), mm), false;
-    if (pv.hi.size() != mm) return write_message(msg, "invalid-input: hi has %td entries but m = %td", pv.hi.size(), mm), false;
+    if (pv.lo.size() != mm)
+      return write_message(msg, "invalid-input: lo has %td entries but m = %td", pv.lo.size(), mm), false;
+    if (pv.hi.size() != mm)
+      return write_message(msg, "invalid-input: hi has %td entries but m = %td", pv.hi.size(), mm), false;
     if (pv.xlo.size() != nn) {
       return write_message(msg, "invalid-input: xlo has %td entries but n = %td", pv.xlo.size(), nn), false;
     }
@@ -876,9 +885,9 @@ struct Solver<MaxN, MaxM>::Workspace {
     if constexpr (kDynamic) {
       return false;
     } else {
-      if (!settings.use_fast_path || pv.n() != MaxN || pv.m() != MaxM || pv.H.rows() != MaxN ||
-          pv.H.cols() != MaxN || pv.C.cols() != MaxN || pv.lo.size() != MaxM || pv.hi.size() != MaxM ||
-          pv.xlo.size() != MaxN || pv.xhi.size() != MaxN) {
+      if (!settings.use_fast_path || pv.n() != MaxN || pv.m() != MaxM || pv.H.rows() != MaxN || pv.H.cols() != MaxN ||
+          pv.C.cols() != MaxN || pv.lo.size() != MaxM || pv.hi.size() != MaxM || pv.xlo.size() != MaxN ||
+          pv.xhi.size() != MaxN) {
         return false;
       }
       const bool warm_used = warm_start && have_warm;
@@ -963,8 +972,8 @@ struct Solver<MaxN, MaxM>::Workspace {
     publish(x, ymul, zmul);
     result.status = Status::kPrimalInfeasible;
     const FarkasCheck fc = check_farkas(*p, y_out.get(), z_out.get(), settings.infinity);
-    write_message(result.message, "primal-infeasible: Farkas certificate residual %.2g, gap %.3g%s", fc.residual, fc.gap,
-                  fc.valid ? "" : " (certificate not valid to tolerance)");
+    write_message(result.message, "primal-infeasible: Farkas certificate residual %.2g, gap %.3g%s", fc.residual,
+                  fc.gap, fc.valid ? "" : " (certificate not valid to tolerance)");
     q = 0;
     store_active_set();
     active_out_count = 0;
@@ -1116,12 +1125,12 @@ Solver<MaxN, MaxM>::Solver(int max_n, int max_m, const Settings& settings) {
   if (max_n < 1) throw std::invalid_argument("Solver: max_n = " + std::to_string(max_n) + " must be at least 1");
   if (max_m < 0) throw std::invalid_argument("Solver: max_m = " + std::to_string(max_m) + " must not be negative");
   if (MaxN != Eigen::Dynamic && max_n > MaxN) {
-    throw std::invalid_argument("Solver: max_n = " + std::to_string(max_n) + " exceeds the compile-time MaxN = " +
-                                std::to_string(MaxN));
+    throw std::invalid_argument("Solver: max_n = " + std::to_string(max_n) +
+                                " exceeds the compile-time MaxN = " + std::to_string(MaxN));
   }
   if (MaxM != Eigen::Dynamic && max_m > MaxM) {
-    throw std::invalid_argument("Solver: max_m = " + std::to_string(max_m) + " exceeds the compile-time MaxM = " +
-                                std::to_string(MaxM));
+    throw std::invalid_argument("Solver: max_m = " + std::to_string(max_m) +
+                                " exceeds the compile-time MaxM = " + std::to_string(MaxM));
   }
   const auto positive = [](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) {
@@ -1139,8 +1148,8 @@ Solver<MaxN, MaxM>::Solver(int max_n, int max_m, const Settings& settings) {
                                 " must be >= 0 (0 = automatic)");
   }
   if (settings.max_outer_iterations < 1) {
-    throw std::invalid_argument("Solver: settings.max_outer_iterations = " +
-                                std::to_string(settings.max_outer_iterations) + " must be >= 1");
+    throw std::invalid_argument(
+        "Solver: settings.max_outer_iterations = " + std::to_string(settings.max_outer_iterations) + " must be >= 1");
   }
   ws_ = std::make_unique<Workspace>(max_n, max_m, settings);
 }

@@ -17,20 +17,20 @@ inline const Vec3 kGravityW{0.0, 0.0, -9.81};
 
 /// Measured centroidal state (W).
 struct CentroidalState {
-  Vec3 com_W = Vec3::Zero();       ///< x_com, m
-  Vec3 com_vel_W = Vec3::Zero();   ///< ẋ_com, m/s
-  Mat3 R_WB = Mat3::Identity();    ///< R_b: base → world
-  Vec3 omega_W = Vec3::Zero();     ///< ω_b, rad/s, in W
+  Vec3 com_W = Vec3::Zero();      ///< x_com, m
+  Vec3 com_vel_W = Vec3::Zero();  ///< ẋ_com, m/s
+  Mat3 R_WB = Mat3::Identity();   ///< R_b: base → world
+  Vec3 omega_W = Vec3::Zero();    ///< ω_b, rad/s, in W
 };
 
 /// Desired centroidal motion (W).
 struct CentroidalReference {
-  Vec3 com_W = Vec3::Zero();          ///< x^d_com, m
-  Vec3 com_vel_W = Vec3::Zero();      ///< ẋ^d_com, m/s
-  Vec3 com_acc_W = Vec3::Zero();      ///< ẍ^d_com, m/s² (feed-forward)
-  Mat3 R_WB = Mat3::Identity();       ///< R^d_b: desired base → world
-  Vec3 omega_W = Vec3::Zero();        ///< ω^d_b, rad/s, in W
-  Vec3 omega_dot_W = Vec3::Zero();    ///< ω̇^d_b, rad/s², in W (feed-forward)
+  Vec3 com_W = Vec3::Zero();        ///< x^d_com, m
+  Vec3 com_vel_W = Vec3::Zero();    ///< ẋ^d_com, m/s
+  Vec3 com_acc_W = Vec3::Zero();    ///< ẍ^d_com, m/s² (feed-forward)
+  Mat3 R_WB = Mat3::Identity();     ///< R^d_b: desired base → world
+  Vec3 omega_W = Vec3::Zero();      ///< ω^d_b, rad/s, in W
+  Vec3 omega_dot_W = Vec3::Zero();  ///< ω̇^d_b, rad/s², in W (feed-forward)
 };
 
 /// Desired wrench of eq. 5 with the PD laws of eq. 3–4 multiplied through by m and I_G (issue 3 §1):

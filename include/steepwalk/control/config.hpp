@@ -39,29 +39,29 @@ enum class FrictionPyramid : int {
 /// PD laws of eq. 3–4 are applied multiplied through by m and I_G, issue 3 §1).
 struct ControllerConfig {
   // ---- centroidal PD, eq. 3–4 (Table 1) ----
-  Vec3 kp_com{1e3, 1e3, 500.0};   ///< K_pcom, N/m (> 0)
-  Vec3 kd_com{200.0, 200.0, 0.0}; ///< K_dcom, N s/m (≥ 0)
-  Vec3 kp_base{1e3, 1e3, 1e3};    ///< K_pbase, N m/rad (> 0)
+  Vec3 kp_com{1e3, 1e3, 500.0};       ///< K_pcom, N/m (> 0)
+  Vec3 kd_com{200.0, 200.0, 0.0};     ///< K_dcom, N s/m (≥ 0)
+  Vec3 kp_base{1e3, 1e3, 1e3};        ///< K_pbase, N m/rad (> 0)
   Vec3 kd_base{200.0, 200.0, 200.0};  ///< K_dbase, N m s/rad (≥ 0)
 
   // ---- GRF QP, eq. 6–8, 16, Sec. 5.3 ----
-  double mu = 0.5;                                   ///< μ the controller assumes when the input gives none (> 0)
+  double mu = 0.5;  ///< μ the controller assumes when the input gives none (> 0)
   Vec6 wrench_weights = (Vec6() << 5, 5, 10, 10, 10, 10).finished();  ///< diagonal of S_w (> 0)
-  double alpha = 0.01;                               ///< α, weight of f^T W f (> 0)
+  double alpha = 0.01;                                                ///< α, weight of f^T W f (> 0)
   Regularization regularization = Regularization::kTorqueMin;
-  Vec3 torque_weights{5e-3, 50e-3, 2e-3};            ///< diagonal of W_τ per leg [HAA, HFE, KFE] (> 0)
-  double normal_alignment_kt1 = 10.0;                ///< K_t1 of eq. 16 (> 0; not in the paper)
-  double normal_alignment_kt2 = 10.0;                ///< K_t2 of eq. 16 (> 0; not in the paper)
+  Vec3 torque_weights{5e-3, 50e-3, 2e-3};  ///< diagonal of W_τ per leg [HAA, HFE, KFE] (> 0)
+  double normal_alignment_kt1 = 10.0;      ///< K_t1 of eq. 16 (> 0; not in the paper)
+  double normal_alignment_kt2 = 10.0;      ///< K_t2 of eq. 16 (> 0; not in the paper)
   FrictionPyramid friction_pyramid = FrictionPyramid::kCircumscribed;
-  double f_min_N = 0.0;                ///< default lower bound on each normal force, N (≥ 0)
-  double f_max_mass_multiple = 10.0;   ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
+  double f_min_N = 0.0;                   ///< default lower bound on each normal force, N (≥ 0)
+  double f_max_mass_multiple = 10.0;      ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
   bool torque_limit_constraints = false;  ///< add |J_iᵀ f_i| ≤ τ_max(q) as hard QP rows (paper: off)
-  double qp_kkt_tolerance = 1e-9;      ///< certificate tolerance of the QP (qp::Settings::kkt_tolerance)
-  int qp_max_iterations = 0;           ///< active-set iteration cap per solve, 0 = the solver's automatic cap
+  double qp_kkt_tolerance = 1e-9;         ///< certificate tolerance of the QP (qp::Settings::kkt_tolerance)
+  int qp_max_iterations = 0;              ///< active-set iteration cap per solve, 0 = the solver's automatic cap
 
   // ---- CoM and inertia of the centroidal model (eq. 1–2, 5; Sec. 5.2) ----
-  std::optional<Vec3> com_offset_B;    ///< CoM in B, m; empty: model.com(default pose)
-  std::optional<Mat3> inertia_B;       ///< I_G in B axes, kg m²; empty: model.composite_inertia(default pose)
+  std::optional<Vec3> com_offset_B;  ///< CoM in B, m; empty: model.com(default pose)
+  std::optional<Mat3> inertia_B;     ///< I_G in B axes, kg m²; empty: model.composite_inertia(default pose)
 
   // ---- joint torques, eq. 9–10 ----
   Vec3 kp_stance{150.0, 150.0, 150.0};  ///< stance joint PD stiffness [HAA, HFE, KFE], N m/rad (≥ 0; not in paper)
@@ -71,9 +71,9 @@ struct ControllerConfig {
   double torque_slew_limit_Nm_per_s = 2e4;  ///< |Δτ|/Δt bound per joint, N m/s (> 0; .inf disables)
 
   // ---- faults ----
-  int max_fallback_ticks = 50;            ///< consecutive fallback ticks before the halt flag (≥ 1)
+  int max_fallback_ticks = 50;              ///< consecutive fallback ticks before the halt flag (≥ 1)
   double wrench_residual_threshold = 0.05;  ///< ‖A f − b‖ fault threshold as a fraction of m·9.81 (> 0)
-  int wrench_residual_ticks = 20;         ///< consecutive ticks above the threshold before the fault (≥ 1)
+  int wrench_residual_ticks = 20;           ///< consecutive ticks above the threshold before the fault (≥ 1)
 
   // ---- rates ----
   double control_rate_hz = 1000.0;  ///< rate of compute() calls, i.e. of the joint PD (> 0)
@@ -82,13 +82,13 @@ struct ControllerConfig {
   // ---- static walk (Table 1, Sec. 3); stored and validated here, used by the gait module ----
   std::array<model::Leg, model::kNumLegs> gait_sequence{model::Leg::kRH, model::Leg::kRF, model::Leg::kLH,
                                                         model::Leg::kLF};  ///< a permutation of the four legs
-  double step_length_offset_m = 0.11;  ///< stepLoff (≥ 0)
-  double step_height_m = 0.1;          ///< stepH (> 0)
-  double stability_margin_m = 0.09;    ///< d (≥ 0)
-  double t_move_com_s = 4.0;           ///< t_mcom (> 0)
-  double t_load_s = 2.5;               ///< t_load, duration of unload and of load (> 0)
-  double t_swing_s = 2.0;              ///< t_sw (> 0)
-  double height_m = 0.6;               ///< h^d, desired robot height (> 0)
+  double step_length_offset_m = 0.11;                                      ///< stepLoff (≥ 0)
+  double step_height_m = 0.1;                                              ///< stepH (> 0)
+  double stability_margin_m = 0.09;                                        ///< d (≥ 0)
+  double t_move_com_s = 4.0;                                               ///< t_mcom (> 0)
+  double t_load_s = 2.5;   ///< t_load, duration of unload and of load (> 0)
+  double t_swing_s = 2.0;  ///< t_sw (> 0)
+  double height_m = 0.6;   ///< h^d, desired robot height (> 0)
 
   /// Throws std::invalid_argument naming the key, the value and the allowed range of the first bad parameter.
   void validate() const;

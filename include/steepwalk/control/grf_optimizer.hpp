@@ -34,20 +34,20 @@
 namespace steepwalk::control {
 
 inline constexpr int kMaxContacts = 4;
-inline constexpr int kPyramidRows = 4;                 ///< friction rows per contact
+inline constexpr int kPyramidRows = 4;                    ///< friction rows per contact
 inline constexpr int kRowsPerContact = kPyramidRows + 1;  ///< plus the normal-force row
 inline constexpr int kTorqueRowsPerContact = 3;
-inline constexpr int kMaxVariables = 3 * kMaxContacts;                                       // 12
-inline constexpr int kMaxRows = (kRowsPerContact + kTorqueRowsPerContact) * kMaxContacts;    // 32
+inline constexpr int kMaxVariables = 3 * kMaxContacts;                                     // 12
+inline constexpr int kMaxRows = (kRowsPerContact + kTorqueRowsPerContact) * kMaxContacts;  // 32
 
 /// One stance contact of a scene. All vectors in W.
 struct GrfContact {
-  Vec3 p_com_W = Vec3::Zero();         ///< contact point (sphere centre − r·n) minus the CoM, m
-  Vec3 normal_W = Vec3::UnitZ();       ///< unit surface normal (pointing out of the ground)
-  double mu = 0.5;                     ///< friction coefficient (> 0)
-  double f_min_N = 0.0;                ///< lower bound on nᵀf, N
-  double f_max_N = 1e3;                ///< upper bound on nᵀf, N
-  Mat3 jacobian_W = Mat3::Identity();  ///< R_WB ∂p_contact/∂q_leg (3×3, m/rad): τ_leg = −Jᵀ f (eq. 9)
+  Vec3 p_com_W = Vec3::Zero();            ///< contact point (sphere centre − r·n) minus the CoM, m
+  Vec3 normal_W = Vec3::UnitZ();          ///< unit surface normal (pointing out of the ground)
+  double mu = 0.5;                        ///< friction coefficient (> 0)
+  double f_min_N = 0.0;                   ///< lower bound on nᵀf, N
+  double f_max_N = 1e3;                   ///< upper bound on nᵀf, N
+  Mat3 jacobian_W = Mat3::Identity();     ///< R_WB ∂p_contact/∂q_leg (3×3, m/rad): τ_leg = −Jᵀ f (eq. 9)
   Vec3 tau_max_Nm = Vec3::Constant(1e9);  ///< joint torque bound for the optional torque rows, N m (> 0)
 };
 
@@ -68,10 +68,10 @@ struct GrfResult {
   double kkt_residual = 0.0;      ///< qp::KktResiduals::max() of the accepted stage
   bool torque_rows_used = false;  ///< the 8c-row stage ran (torque limits were binding)
   int num_variables = 0;
-  int num_rows = 0;               ///< rows of the accepted stage
-  std::array<Vec3, kMaxContacts> force_W{};  ///< per scene contact, N (zero where not solved)
-  Vec6 wrench_achieved = Vec6::Zero();      ///< A f
-  double wrench_residual = 0.0;             ///< ‖A f − b‖₂ (N and N m mixed, as eq. 6's residual)
+  int num_rows = 0;                                  ///< rows of the accepted stage
+  std::array<Vec3, kMaxContacts> force_W{};          ///< per scene contact, N (zero where not solved)
+  Vec6 wrench_achieved = Vec6::Zero();               ///< A f
+  double wrench_residual = 0.0;                      ///< ‖A f − b‖₂ (N and N m mixed, as eq. 6's residual)
   std::array<double, kMaxContacts> cone_margin_N{};  ///< smallest slack of the contact's 5 rows, N (< 0: violated)
 };
 
@@ -130,11 +130,10 @@ class GrfOptimizer {
   void reset() noexcept;
 
  private:
-
   ControllerConfig config_;
   std::unique_ptr<qp::GrfSolver4> solver4_;
   std::unique_ptr<qp::GrfSolver3> solver3_;
-  std::unique_ptr<qp::DenseSolver> dense_;     // c ∈ {1, 2} and the torque-row stage
+  std::unique_ptr<qp::DenseSolver> dense_;  // c ∈ {1, 2} and the torque-row stage
   int n_ = 0;
   int m_ = 0;       // 5c
   int m_full_ = 0;  // 8c
@@ -142,7 +141,7 @@ class GrfOptimizer {
   HMatrix W_;
   HMatrix H_;
   VVector g_;
-  CMatrix C_;       // full 8c rows; the 5c-row view is its top block
+  CMatrix C_;  // full 8c rows; the 5c-row view is its top block
   RVector lo_, hi_;
   VVector xlo_, xhi_;
   VVector x_;

@@ -44,54 +44,54 @@ enum class TickStatus : std::int8_t {
 
 /// Fault bits of ControlOutput::faults.
 enum FaultBit : std::uint32_t {
-  kFaultQpFallback = 1u << 0,       ///< this tick's GRFs are the fallback, not a certified QP answer
-  kFaultWrenchResidual = 1u << 1,   ///< ‖A f − b‖ stayed above its threshold (Remark 4)
-  kFaultHalt = 1u << 2,             ///< max_fallback_ticks consecutive fallbacks: halt the gait, hold stance
-  kFaultTorqueSaturation = 1u << 3, ///< at least one joint was clamped to τ_max(q) this tick
-  kFaultInvalidInput = 1u << 4,     ///< the input check failed
-  kFaultReferenceIk = 1u << 5,      ///< a stance reference was unreachable or outside the joint limits
-  kFaultNoStance = 1u << 6,         ///< no leg in stance: no GRFs to distribute
-  kFaultSlewLimited = 1u << 7,      ///< at least one joint was slew-limited this tick (informational)
+  kFaultQpFallback = 1u << 0,        ///< this tick's GRFs are the fallback, not a certified QP answer
+  kFaultWrenchResidual = 1u << 1,    ///< ‖A f − b‖ stayed above its threshold (Remark 4)
+  kFaultHalt = 1u << 2,              ///< max_fallback_ticks consecutive fallbacks: halt the gait, hold stance
+  kFaultTorqueSaturation = 1u << 3,  ///< at least one joint was clamped to τ_max(q) this tick
+  kFaultInvalidInput = 1u << 4,      ///< the input check failed
+  kFaultReferenceIk = 1u << 5,       ///< a stance reference was unreachable or outside the joint limits
+  kFaultNoStance = 1u << 6,          ///< no leg in stance: no GRFs to distribute
+  kFaultSlewLimited = 1u << 7,       ///< at least one joint was slew-limited this tick (informational)
 };
 
 /// Everything the controller reads per tick. Frames: W world (z up), B base. Leg order LF, RF, LH, RH.
 struct ControlInput {
   // ---- estimated state ----
-  Vec3 base_pos_W = Vec3::Zero();     ///< base-frame origin, m
-  Mat3 R_WB = Mat3::Identity();       ///< base orientation (base → world)
-  Vec3 base_vel_W = Vec3::Zero();     ///< velocity of the base origin, m/s
-  Vec3 omega_W = Vec3::Zero();        ///< base angular velocity, rad/s, in W
+  Vec3 base_pos_W = Vec3::Zero();        ///< base-frame origin, m
+  Mat3 R_WB = Mat3::Identity();          ///< base orientation (base → world)
+  Vec3 base_vel_W = Vec3::Zero();        ///< velocity of the base origin, m/s
+  Vec3 omega_W = Vec3::Zero();           ///< base angular velocity, rad/s, in W
   JointVector q = JointVector::Zero();   ///< rad
   JointVector qd = JointVector::Zero();  ///< rad/s
   // ---- contacts and terrain ----
-  std::array<bool, kNumLegs> stance{true, true, true, true};  ///< c_st of eq. 10
+  std::array<bool, kNumLegs> stance{true, true, true, true};                                        ///< c_st of eq. 10
   std::array<Vec3, kNumLegs> normal_W{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};  ///< unit
-  std::array<double, kNumLegs> mu{0.5, 0.5, 0.5, 0.5};        ///< friction coefficient per leg (> 0)
-  std::array<double, kNumLegs> f_min_N{0.0, 0.0, 0.0, 0.0};   ///< normal-force bounds per leg (the gait ramps them)
+  std::array<double, kNumLegs> mu{0.5, 0.5, 0.5, 0.5};       ///< friction coefficient per leg (> 0)
+  std::array<double, kNumLegs> f_min_N{0.0, 0.0, 0.0, 0.0};  ///< normal-force bounds per leg (the gait ramps them)
   std::array<double, kNumLegs> f_max_N{1e3, 1e3, 1e3, 1e3};
   Vec3 walk_direction_W = Vec3::UnitX();  ///< t₁ is this projected on each contact surface
   // ---- desired motion ----
-  CentroidalReference desired{};          ///< x^d_com, ẋ^d, ẍ^d, R^d_b, ω^d, ω̇^d (W)
-  JointVector q_swing_ref = JointVector::Zero();   ///< joint references for swing legs (stance entries unused)
+  CentroidalReference desired{};                  ///< x^d_com, ẋ^d, ẍ^d, R^d_b, ω^d, ω̇^d (W)
+  JointVector q_swing_ref = JointVector::Zero();  ///< joint references for swing legs (stance entries unused)
   JointVector qd_swing_ref = JointVector::Zero();
 };
 
 /// Everything the controller reports per tick. Always fully written by compute().
 struct ControlOutput {
   TickStatus status = TickStatus::kInvalidInput;
-  std::uint32_t faults = 0;               ///< FaultBit mask
-  JointVector tau = JointVector::Zero();  ///< commanded torques (after slew limit and clamp), N m
-  JointVector tau_ff = JointVector::Zero();  ///< eq. 9 on stance legs, gravity torques on swing legs, N m
-  JointVector tau_pd = JointVector::Zero();  ///< eq. 10's PD term, N m (tau = protect(tau_ff + tau_pd))
-  JointVector tau_max = JointVector::Zero(); ///< τ_max(q) used by the clamp, N m
-  std::array<bool, kNumJoints> saturated{};  ///< joint clamped to τ_max this tick
-  JointVector q_ref = JointVector::Zero();   ///< joint references of the PD (stance: Sec. 3.1; swing: input)
+  std::uint32_t faults = 0;                   ///< FaultBit mask
+  JointVector tau = JointVector::Zero();      ///< commanded torques (after slew limit and clamp), N m
+  JointVector tau_ff = JointVector::Zero();   ///< eq. 9 on stance legs, gravity torques on swing legs, N m
+  JointVector tau_pd = JointVector::Zero();   ///< eq. 10's PD term, N m (tau = protect(tau_ff + tau_pd))
+  JointVector tau_max = JointVector::Zero();  ///< τ_max(q) used by the clamp, N m
+  std::array<bool, kNumJoints> saturated{};   ///< joint clamped to τ_max this tick
+  JointVector q_ref = JointVector::Zero();    ///< joint references of the PD (stance: Sec. 3.1; swing: input)
   JointVector qd_ref = JointVector::Zero();
-  std::array<Vec3, kNumLegs> grf_W{};        ///< desired GRF applied per leg (zero on swing legs), N
+  std::array<Vec3, kNumLegs> grf_W{};            ///< desired GRF applied per leg (zero on swing legs), N
   std::array<double, kNumLegs> cone_margin_N{};  ///< smallest row slack of each stance leg's force (0 on swing), N
   int num_stance = 0;
-  bool wbc_updated = false;     ///< the QP ran this tick (false on the ticks between reduced-rate WBC updates)
-  bool fallback = false;        ///< grf_W are the fallback forces
+  bool wbc_updated = false;  ///< the QP ran this tick (false on the ticks between reduced-rate WBC updates)
+  bool fallback = false;     ///< grf_W are the fallback forces
   qp::Status qp_status = qp::Status::kInvalidInput;  ///< of the latest QP solve
   int qp_iterations = 0;
   double qp_kkt_residual = 0.0;
@@ -100,19 +100,19 @@ struct ControlOutput {
   Vec6 wrench_achieved = Vec6::Zero();  ///< A f with the applied f
   double wrench_residual = 0.0;         ///< ‖A f − b‖₂
   int consecutive_fallbacks = 0;
-  bool halt = false;                    ///< == (faults & kFaultHalt) != 0
+  bool halt = false;  ///< == (faults & kFaultHalt) != 0
 };
 
 /// Running totals since construction or reset().
 struct ControllerCounters {
   std::uint64_t ticks = 0;
   std::uint64_t qp_solves = 0;
-  std::uint64_t fallbacks = 0;          ///< ticks with fallback forces
-  std::uint64_t residual_faults = 0;    ///< ticks with kFaultWrenchResidual
+  std::uint64_t fallbacks = 0;        ///< ticks with fallback forces
+  std::uint64_t residual_faults = 0;  ///< ticks with kFaultWrenchResidual
   std::uint64_t saturated_ticks = 0;
   std::uint64_t invalid_inputs = 0;
   std::uint64_t reference_ik_faults = 0;
-  std::uint64_t halts = 0;              ///< times the halt flag was raised
+  std::uint64_t halts = 0;  ///< times the halt flag was raised
 };
 
 class WholeBodyController {
@@ -161,8 +161,8 @@ class WholeBodyController {
   Mat3 inertia_B_ = Mat3::Identity();
   GrfOptimizer grf_;
   GrfScene scene_{};
-  std::array<int, kNumLegs> scene_leg_{};      // scene contact → leg
-  std::array<Mat3, kNumLegs> jacobian_W_{};    // R_WB ∂p_contact/∂q_leg of the current tick, per leg
+  std::array<int, kNumLegs> scene_leg_{};    // scene contact → leg
+  std::array<Mat3, kNumLegs> jacobian_W_{};  // R_WB ∂p_contact/∂q_leg of the current tick, per leg
 
   // state carried from tick to tick
   std::array<bool, kNumLegs> prev_stance_{};
@@ -171,9 +171,9 @@ class WholeBodyController {
   std::array<Vec3, kNumLegs> held_f_W_{};       // forces applied at the last WBC update
   std::array<Vec3, kNumLegs> certified_f_W_{};  // last certified forces
   std::array<bool, kNumLegs> have_certified_{};
-  double wbc_phase_ = 1.0;                      // ≥ 1 → run the WBC this tick
+  double wbc_phase_ = 1.0;  // ≥ 1 → run the WBC this tick
   bool have_held_ = false;
-  ControlOutput last_wbc_{};                    // QP figures of the last WBC update, reported on held ticks
+  ControlOutput last_wbc_{};  // QP figures of the last WBC update, reported on held ticks
   JointVector prev_tau_ = JointVector::Zero();
   bool have_prev_tau_ = false;
   int consecutive_fallbacks_ = 0;

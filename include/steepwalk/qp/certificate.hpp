@@ -16,7 +16,8 @@ namespace steepwalk::qp {
 ///   primal          = max violation of lo ≤ Cx ≤ hi and xlo ≤ x ≤ xhi / (1 + max(‖Cx‖, ‖x‖))
 ///   dual_sign       = largest multiplier of the wrong sign (y_i > 0 with no upper bound, y_i < 0 with no lower
 ///                     bound, same for z) / (1 + ‖(y, z)‖)
-///   complementarity = max_i (y_i⁺ |hi_i − C_i x| + y_i⁻ |C_i x − lo_i|, same for z) / ((1 + ‖(y,z)‖)(1 + max(‖Cx‖, ‖x‖)))
+///   complementarity = max_i (y_i⁺ |hi_i − C_i x| + y_i⁻ |C_i x − lo_i|, same for z) / ((1 + ‖(y,z)‖)(1 + max(‖Cx‖,
+///   ‖x‖)))
 /// A product with an infinite bound counts as 0 when its multiplier is 0 and as +inf otherwise (caught by dual_sign).
 struct KktResiduals {
   double stationarity = 0.0;
@@ -38,10 +39,10 @@ struct KktResiduals {
 /// where a multiplier that would multiply an absent bound must be zero. For any feasible x, yᵀCx + zᵀx = 0 would be
 /// bounded above by that negative sum: a contradiction, so no feasible x exists.
 struct FarkasCheck {
-  double residual = 0.0;  ///< ‖Cᵀy + z‖∞ / (‖(y,z)‖∞ · (1 + max row norm of C)), dimensionless
-  double gap = 0.0;       ///< the bound sum divided by ‖(y,z)‖∞ (1 + max |finite bound|); must be < 0
+  double residual = 0.0;    ///< ‖Cᵀy + z‖∞ / (‖(y,z)‖∞ · (1 + max row norm of C)), dimensionless
+  double gap = 0.0;         ///< the bound sum divided by ‖(y,z)‖∞ (1 + max |finite bound|); must be < 0
   double wrong_sign = 0.0;  ///< largest multiplier (relative to ‖(y,z)‖∞) that multiplies an absent bound
-  bool valid = false;     ///< residual ≤ tol, wrong_sign ≤ tol and gap < −tol
+  bool valid = false;       ///< residual ≤ tol, wrong_sign ≤ tol and gap < −tol
 };
 [[nodiscard]] FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& y,
                                        const Eigen::Ref<const Eigen::VectorXd>& z, double infinity = 1e20,

@@ -21,9 +21,9 @@ enum class Status : std::int8_t {
   kSolvedInaccurate = 1,  ///< an answer, but its certificate exceeds the tolerance
   kPrimalInfeasible = 2,  ///< no feasible point; y()/z() hold a Farkas certificate (check_farkas)
   kUnbounded = 3,         ///< objective unbounded below; direction() holds the ray (check_unbounded_ray)
-  kNonConvex = 4,         ///< H has an eigenvalue below −nonconvex_tolerance·‖H‖; Result::min_eigenvalue holds it
-  kMaxIterations = 5,     ///< iteration limit reached; x() is the last iterate, not an answer
-  kInvalidInput = 6,      ///< NaN/Inf, lo > hi, wrong sizes, n = 0, absurd magnitudes, asymmetric H
+  kNonConvex = 4,      ///< H has an eigenvalue below −nonconvex_tolerance·‖H‖; Result::min_eigenvalue holds it
+  kMaxIterations = 5,  ///< iteration limit reached; x() is the last iterate, not an answer
+  kInvalidInput = 6,   ///< NaN/Inf, lo > hi, wrong sizes, n = 0, absurd magnitudes, asymmetric H
 };
 
 /// "solved", "solved-inaccurate", "primal-infeasible", "unbounded", "non-convex", "max-iterations",
@@ -55,15 +55,15 @@ struct Settings {
 /// Everything a caller needs to judge one solve. Always fully written by solve().
 struct Result {
   Status status = Status::kInvalidInput;
-  double objective = 0.0;        ///< ½ xᵀHx + gᵀx (no constant term)
-  KktResiduals kkt;              ///< computed by kkt_residuals() from (problem, x, y, z) after the solve
-  int iterations = 0;            ///< active-set iterations (additions + deletions), all outer iterations included
-  int outer_iterations = 0;      ///< proximal-point iterations; 0 on the strictly convex path
-  int active_count = 0;          ///< size of the final active set
-  bool warm_started = false;     ///< the solve started from a previous active set
-  double min_eigenvalue = 0.0;   ///< for kNonConvex: the offending eigenvalue of H; otherwise 0
+  double objective = 0.0;           ///< ½ xᵀHx + gᵀx (no constant term)
+  KktResiduals kkt;                 ///< computed by kkt_residuals() from (problem, x, y, z) after the solve
+  int iterations = 0;               ///< active-set iterations (additions + deletions), all outer iterations included
+  int outer_iterations = 0;         ///< proximal-point iterations; 0 on the strictly convex path
+  int active_count = 0;             ///< size of the final active set
+  bool warm_started = false;        ///< the solve started from a previous active set
+  double min_eigenvalue = 0.0;      ///< for kNonConvex: the offending eigenvalue of H; otherwise 0
   std::array<char, 256> message{};  ///< NUL-terminated, human-readable, names offending values
-  bool fast_path = false;        ///< the answer came from the fixed-size fast path (Settings::use_fast_path)
+  bool fast_path = false;           ///< the answer came from the fixed-size fast path (Settings::use_fast_path)
 };
 
 /// Dense dual active-set solver (see src/qp/solver.cpp for the algorithm). MaxN/MaxM = Eigen::Dynamic gives a
@@ -91,9 +91,9 @@ class Solver {
   const Result& solve(const ProblemView& p, bool warm_start = false) noexcept;
 
   [[nodiscard]] const Result& result() const noexcept;
-  [[nodiscard]] const Vector& x() const noexcept;      ///< primal answer (n)
-  [[nodiscard]] const RowVector& y() const noexcept;   ///< row multipliers (m), sign convention of certificate.hpp
-  [[nodiscard]] const Vector& z() const noexcept;      ///< bound multipliers (n)
+  [[nodiscard]] const Vector& x() const noexcept;          ///< primal answer (n)
+  [[nodiscard]] const RowVector& y() const noexcept;       ///< row multipliers (m), sign convention of certificate.hpp
+  [[nodiscard]] const Vector& z() const noexcept;          ///< bound multipliers (n)
   [[nodiscard]] const Vector& direction() const noexcept;  ///< unbounded ray when status is kUnbounded
   [[nodiscard]] std::span<const ActiveConstraint> active_set() const noexcept;
 
