@@ -661,6 +661,30 @@ requirements:
     verification: "test: six injected bad inputs, torques checked against −K_d,st q̇"
     tests: [control_wbc]
 
+  - id: SW-CTRL-030
+    statement: >-
+      Baseline (3) of Sec. 4.2.4 computes the floating-base gravity compensation of eq. 13,
+      τ_ff = (N_c Sᵀ)^# N_c g: a static equilibrium with some contact forces (min_f ‖Sᵀτ + J_cᵀf − g‖ ≤ 1e-9 mg) with
+      the minimum norm, for any stance set; swing legs get their own gravity torques.
+    source: "paper Sec. 4.2.4, eq. 13; issue 5 §3"
+    verification: "test: flat and 50° groove, four and three stance legs, residual and null-space orthogonality"
+    tests: [control_baselines]
+
+  - id: SW-CTRL-031
+    statement: >-
+      Baselines (1) high-gain joint PD (K = 500, D = 6, no feed-forward) and (3) low-gain PD (K = 150, D = 3) plus
+      eq. 13 replace only the torque law of a tick, around the controller's own references, clamped to τ_max(q);
+      the paper's controller and baseline (2) (vertical normals, applied by the caller) are left unchanged.
+    source: "paper Sec. 4.2.4; issue 5 §3"
+    verification: "test: torques against the stated laws on the groove scene"
+    tests: [control_baselines]
+
+  - id: SW-CTRL-032
+    statement: The baselines' torque laws allocate nothing (they run inside the 1 kHz tick).
+    source: "brief: no heap allocation inside the control tick"
+    verification: "test: AllocationGuard around apply_baseline"
+    tests: [control_baselines]
+
   # Requirements of the multibody simulator core (sim/, issue 4), helper "sim". IDs SW-SIM-001 … SW-SIM-099.
   - id: SW-SIM-001
     statement: >-

@@ -2,9 +2,14 @@
  * generation, Sec. 3) behind plain C types, so that any host (our simulator, the HyQ hardware adapter, another
  * simulator) can run it at 1 kHz from raw sensor readings.
  *
- * Plain C with no dependencies: a simulator may include it for its types alone. Only `sw_*` symbols are exported.
- * The functions are implemented by the library steepwalk::steepwalk (issue 3), which is not in the tree yet: today
- * the simulator uses the types only.
+ * Plain C with no dependencies: a simulator may include it for its types alone. The functions are implemented by
+ * the shared library steepwalk::steepwalk (libsteepwalk.so.1), which exports only `sw_*` symbols.
+ *
+ * Threads and real time: sw_step, sw_get_telemetry, sw_get_telemetry_ext, sw_get_counters, sw_set_terrain, sw_walk,
+ * sw_estop and sw_clear_faults are real-time safe (no allocation, no locks, no system calls, bounded time) and
+ * must all be called from one thread, the control thread (the controller is not internally synchronised).
+ * sw_create and sw_destroy allocate and may read a file: call them outside the control loop. sw_abi_version,
+ * sw_status_name, sw_phase_name and sw_fault_name are pure and may be called from any thread.
  *
  * Conventions: leg order LF, RF, LH, RH; joints per leg HAA, HFE, KFE; signs and zeros of the hyq-description URDF.
  * World frame: z up, gravity -z. Base frame: x forward, y left, z up. SI units throughout.
@@ -79,6 +84,64 @@ typedef struct sw_telemetry {
   double distance_walked_m; /**< estimated forward progress */
 } sw_telemetry;
 
+/** Fault bits of sw_command.faults (and indices into sw_counters.fault_ticks: bit k counts at index k).
+ * Severity actions (the safety monitor, docs/safety.md): SW_OK continue → SW_DEGRADED hold stance, gait halted →
+ * SW_SAFE_STOP with SW_FAULT_DAMPING, phase SW_PHASE_SAFE: joint damping only, leaves by itself when its condition
+ * has cleared → SW_SAFE_STOP with SW_FAULT_LATCHED: damping only until sw_clear_faults. */
+#define SW_FAULT_SENSOR_NONFINITE (1u << 0)  /**< a sensor value is NaN or infinite */
+#define SW_FAULT_SENSOR_RANGE (1u << 1)      /**< a sensor value is outside its physical range (non-unit quat, ...) */
+#define SW_FAULT_SENSOR_TIME (1u << 2)       /**< sensor time stale (repeated) or going backwards, or a gap */
+#define SW_FAULT_JOINT_LIMIT (1u << 3)       /**< a joint beyond its limit (plus margin) */
+#define SW_FAULT_ATTITUDE (1u << 4)          /**< base roll or pitch beyond the configured bound */
+#define SW_FAULT_TORQUE_SATURATION (1u << 5) /**< a joint clamped to its torque limit for too long */
+#define SW_FAULT_QP (1u << 6)                /**< the GRF QP did not certify: fallback forces this tick */
+#define SW_FAULT_WRENCH_RESIDUAL (1u << 7)   /**< |A f - b| stayed large: the terrain cannot hold the robot */
+#define SW_FAULT_FOOT_SLIP (1u << 8)         /**< a stance foot is estimated to slide */
+#define SW_FAULT_CONTACT_LOSS (1u << 9)      /**< a stance foot lost contact unexpectedly */
+#define SW_FAULT_NO_GROUND (1u << 10)        /**< a swing foot reached its search limit without finding ground */
+#define SW_FAULT_DAMPING (1u << 11)          /**< damping-only torques (SW_SAFE_STOP, SW_PHASE_SAFE) */
+#define SW_FAULT_LATCHED (1u << 12)          /**< safe stop latched until sw_clear_faults */
+#define SW_FAULT_ESTOP (1u << 13)            /**< sw_estop was called */
+#define SW_FAULT_INVALID_INPUT (1u << 14)    /**< the call's arguments were rejected (see the return status) */
+#define SW_FAULT_NOT_READY (1u << 15)        /**< no valid terrain yet (sw_set_terrain) */
+#define SW_FAULT_TORQUE_CLAMPED (1u << 16)   /**< informational: a joint was clamped to its torque limit this tick */
+#define SW_FAULT_HALT (1u << 17)             /**< the gait is halted, holding stance */
+#define SW_FAULT_REFERENCE (1u << 18)        /**< a stance or swing reference was unreachable (IK) */
+#define SW_FAULT_NO_STANCE (1u << 19)        /**< no foot in stance */
+#define SW_NUM_FAULT_BITS 20
+
+/** Running totals since sw_create. */
+typedef struct sw_counters {
+  uint64_t steps;                           /**< sw_step calls */
+  uint64_t status_ok;                       /**< sw_step returns by status */
+  uint64_t status_degraded;
+  uint64_t status_safe_stop;
+  uint64_t status_invalid_argument;
+  uint64_t status_not_ready;
+  uint64_t qp_solves;
+  uint64_t qp_fallbacks;
+  uint64_t terrain_rejected;                /**< sw_set_terrain calls that returned an error */
+  uint64_t fault_ticks[SW_NUM_FAULT_BITS];  /**< sw_step calls with fault bit k set */
+} sw_counters;
+
+/** More internals: the torque split of eq. 9-10, contacts, cones. */
+typedef struct sw_telemetry_ext {
+  double tau_ff_Nm[12];       /**< feed-forward torques (eq. 9; gravity torques on the swing leg) */
+  double tau_pd_Nm[12];       /**< joint PD torques (eq. 10) */
+  double tau_max_Nm[12];      /**< torque limits used by the clamp */
+  double q_ref_rad[12];       /**< PD references */
+  int32_t contact_est[4];     /**< estimated contact state per foot (1 = contact) */
+  int32_t stance[4];          /**< legs the controller treats as stance */
+  double cone_margin_N[4];    /**< smallest row slack of each stance force in its pyramid and bounds */
+  double f_max_N[4];          /**< normal-force upper bound per leg this tick (the gait ramps it) */
+  double wrench_des[6];       /**< b of eq. 6 (N; N m about the CoM), world frame */
+  double wrench_residual;     /**< |A f - b| of the applied forces */
+  double com_est_W[3];        /**< estimated CoM */
+  double base_rpy_rad[3];     /**< roll, pitch, yaw from the IMU orientation */
+  double swing_foot_des_W[3]; /**< swing-foot reference (zero when no leg swings) */
+  double time_s;              /**< sensor time of the last accepted sw_step */
+} sw_telemetry_ext;
+
 typedef struct sw_controller sw_controller;
 
 int32_t sw_abi_version(void);
@@ -90,6 +153,20 @@ int32_t sw_walk(sw_controller* c,
 int32_t sw_step(sw_controller* c, const sw_sensors* s, sw_command* out); /* call at 1 kHz */
 int32_t sw_get_telemetry(const sw_controller* c, sw_telemetry* out);
 const char* sw_status_name(int32_t status);
+
+/* ---- additions to the interface of issue 3 ---- */
+/** "stand", "move_com", "unload", "swing", "load", "safe"; "unknown" otherwise. */
+const char* sw_phase_name(int32_t phase);
+/** Name of one SW_FAULT_* bit ("sensor_nonfinite", ...); "unknown" for anything else. */
+const char* sw_fault_name(uint32_t bit);
+/** Emergency stop: latch the safe stop (damping only) until sw_clear_faults. */
+int32_t sw_estop(sw_controller* c);
+/** Clear a latched safe stop and the gait halt. SW_OK if cleared; SW_ERR_NOT_READY if the condition that caused it
+ * still holds (nothing cleared). The controller restarts standing, re-initialising its estimator on the next
+ * sw_step as after sw_set_terrain. */
+int32_t sw_clear_faults(sw_controller* c);
+int32_t sw_get_counters(const sw_controller* c, sw_counters* out);
+int32_t sw_get_telemetry_ext(const sw_controller* c, sw_telemetry_ext* out);
 
 #ifdef __cplusplus
 } /* extern "C" */

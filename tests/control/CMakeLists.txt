@@ -31,3 +31,10 @@ steepwalk_add_test(control_groove
   REQS SW-CTRL-005 SW-CTRL-009 SW-CTRL-010 SW-CTRL-020
   LABELS control unit
   TIMEOUT 120)
+
+steepwalk_add_test(control_baselines
+  SOURCES control_baselines_test.cpp
+  LIBS steepwalk::control steepwalk_testing
+  REQS SW-CTRL-030 SW-CTRL-031 SW-CTRL-032
+  LABELS control unit realtime
+  TIMEOUT 120)

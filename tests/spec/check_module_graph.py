@@ -23,6 +23,8 @@ ALLOWED = {
     "steepwalk": {"qp", "model", "estimation", "safety", "control", "gait"},
     # the simulator uses the model (and the ABI's plain C types, a header only)
     "steepwalk_sim": {"model"},
+    # the groove-walk harness closes the loop: simulator + the controller through its C ABI only
+    "steepwalk_harness": {"sim", "model", "steepwalk"},
 }
 CORE = {"steepwalk_qp", "steepwalk_model", "steepwalk_estimation", "steepwalk_safety", "steepwalk_control",
         "steepwalk_gait", "steepwalk"}
