@@ -24,6 +24,9 @@ set(STEEPWALK_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
     "Read-only reference material (paper, HyQ data, QP problem sets); tests read it")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+# Installed programs find the installed libsteepwalk.so.1 next to them, wherever the prefix is moved.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(SteepwalkTargets)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -18,3 +18,11 @@ if(STEEPWALK_MUJOCO_LIBRARY AND STEEPWALK_MUJOCO_INCLUDE_DIR)
   steepwalk_warnings(bench_sim_groove)
 endif()
 # ---- end sim ------------------------------------------------------------------------------------------------------
+
+# ---- the whole tick through the C ABI (issue 3 §5) ----------------------------------------------------------------
+if(TARGET steepwalk_testing)
+  add_executable(bench_abi_tick abi_tick.cpp)
+  target_include_directories(bench_abi_tick PRIVATE ${PROJECT_SOURCE_DIR}/tests/control)
+  target_link_libraries(bench_abi_tick PRIVATE steepwalk::steepwalk steepwalk::control steepwalk_testing)
+  steepwalk_warnings(bench_abi_tick)
+endif()

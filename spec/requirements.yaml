@@ -917,3 +917,608 @@ requirements:
     verification: >-
       test — qp_solver_fastpath case fast_path_allocates_nothing with AllocationGuard
     tests: [qp_solver_fastpath]
+
+  # Requirements of the C ABI (include/steepwalk/steepwalk.h, src/abi/, issue 3 §4). IDs SW-ABI-001 … SW-ABI-099.
+  - id: SW-ABI-001
+    statement: >-
+      The C ABI of issue 3 §4 is provided verbatim by include/steepwalk/steepwalk.h (plain C, include guards,
+      extern "C", stdint/stddef only) and implemented by the shared library steepwalk::steepwalk with the SONAME
+      libsteepwalk.so.1, usable from a program written in C.
+    source: "issue 3 §4"
+    verification: "test: a C11 program (-Wpedantic -Werror) links the library and runs 10 000 ticks"
+    tests: [abi_c_consumer, abi_c_consumer_inscribed, install_consumer]
+
+  - id: SW-ABI-002
+    statement: >-
+      find_package(steepwalk) on an installed (and relocated) prefix gives steepwalk::steepwalk, and a C consumer
+      builds and runs against it.
+    source: "issue 3, Done when"
+    verification: "test: install, build the consumer, move the prefix, build and run again"
+    tests: [install_consumer, abi_c_consumer]
+
+  - id: SW-ABI-003
+    statement: >-
+      NULL pointers to any function give SW_ERR_INVALID_ARGUMENT (sw_destroy(NULL) is a no-op); sw_step writes
+      every field of a non-NULL `out` on every path, with finite torques (zero when there is no controller or no
+      sensor frame), and counts the call.
+    source: "issue 3 §4 (NULL pointers; out always written)"
+    verification: "test: sentinel-filled commands on every error path"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-004
+    statement: >-
+      Before sw_set_terrain succeeds, sw_step returns SW_ERR_NOT_READY with damping-only torques τ = −D q̇ and
+      SW_FAULT_NOT_READY; sw_walk returns SW_ERR_NOT_READY.
+    source: "issue 3 §4"
+    verification: "test: torques compared with −6 q̇"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-005
+    statement: >-
+      sw_set_terrain rejects NULL, μ ≤ 0, non-finite μ, and zero, non-unit (|‖n‖ − 1| > 1e-6) or non-finite
+      normals with SW_ERR_INVALID_ARGUMENT, counts them (terrain_rejected), and keeps the terrain in force; the
+      first accepted terrain arms the estimator's initialisation with four feet in contact (Sec. 4.2), later ones
+      update the normals.
+    source: "issue 3 §4"
+    verification: "test: nine rejected terrains, then a good one; a bad update while standing"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-006
+    statement: >-
+      A NaN in any sensor field, or sensor time going backwards, gives SW_SAFE_STOP with damping-only finite
+      torques, phase SW_PHASE_SAFE and the sensor fault bit; after recover_ticks usable frames the controller stands
+      again with SW_OK.
+    source: "issue 3 §3, §4"
+    verification: "test: NaN injected into every third double of sw_sensors; backwards time"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-007
+    statement: >-
+      sw_estop latches SW_SAFE_STOP (SW_FAULT_ESTOP | LATCHED | DAMPING) until sw_clear_faults, after which the
+      controller restarts standing (estimator re-initialised).
+    source: "issue 3 §3 (safe stop latched until cleared)"
+    verification: "test: 1000 latched ticks, clear, back to SW_OK"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-008
+    statement: sw_walk rejects a non-finite or negative distance with SW_ERR_INVALID_ARGUMENT.
+    source: "issue 3 §4"
+    verification: "test"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-009
+    statement: >-
+      sw_create reads one YAML file (sections controller, estimator, safety, baseline; keys variant, damping);
+      a missing file, an unknown section or key, a wrong type or an out-of-range value returns NULL with a message
+      naming the file, section and key in `error` (truncated safely; NULL or zero-length buffers allowed).
+    source: "issue 3 §1 (configuration validated once, with a clear error)"
+    verification: "test: five bad files, tiny and NULL buffers, one good file"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-010
+    statement: >-
+      sw_step, sw_get_telemetry, sw_get_telemetry_ext, sw_get_counters, sw_estop and sw_clear_faults allocate
+      nothing, also through the fault paths.
+    source: "issue 3 §4 (sw_step allocates nothing and never blocks)"
+    verification: "test: AllocationGuard over 1000 ticks with a NaN frame, an e-stop and a clear"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-011
+    statement: >-
+      sw_status_name, sw_phase_name and sw_fault_name name every defined value and return "unknown" otherwise;
+      counters count every sw_step by status and by fault bit.
+    source: "issue 3 §4"
+    verification: "test"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-020
+    statement: >-
+      Standing in the 50° groove through the C ABI for 10 000 ticks, fed with the model's sensor data at the stand
+      pose, every tick is SW_OK, the commanded torques mapped back to foot forces with the model sum to the weight
+      within 1 % and lie inside the controller's friction pyramids (μ = 0.5), and a base pose 2 cm lower or 2 cm to
+      the left gets a restoring net force.
+    source: "issue 3, Done when"
+    verification: "test: C consumer"
+    tests: [abi_c_consumer, abi_c_consumer_inscribed, abi_groove_fixture]
+
+  - id: SW-ABI-021
+    statement: >-
+      With the inscribed pyramid (friction_pyramid: inscribed) the same stand keeps every commanded force inside
+      the true circular cone |f_t| ≤ μ f_n.
+    source: "issue 3 §1 (inscribed option)"
+    verification: "test: C consumer with a configuration file"
+    tests: [abi_c_consumer_inscribed]
+
+  - id: SW-CTRL-033
+    statement: >-
+      Stance legs' feed-forward torques include the leg's own gravity torques, τ_ff = g_leg − J_iᵀ f_i (the joint
+      rows of Sᵀτ = g − J_cᵀ f; config stance_leg_gravity, default on; off gives eq. 9 as printed); the optional
+      torque rows bound this τ_ff.
+    source: "paper eq. 9 with the legs' mass (issue 3 §2: 63 N of leg weight); issue 3 Done when (forces sum to the weight within 1 %)"
+    verification: "test: finite differences of the legs' potential energy and virtual work, both settings"
+    tests: [control_wbc, abi_c_consumer]
+
+  # Requirements for the safety monitor (helper "safety"; IDs SW-SAFE-001 … SW-SAFE-099). Issue 3 §3.
+  # The lead merges this draft into spec/requirements.yaml. Policy table and configuration: docs/safety.md.
+  - id: SW-SAFE-001
+    statement: >-
+      A sensor frame with a non-finite value in time_s, q, qd, tau, quat_wxyz, gyro_B or acc_B (or a missing array)
+      raises SW_FAULT_SENSOR_NONFINITE; one with a finite value out of its physical range (|q̇| > max_joint_speed_rad_s,
+      |τ| > max_joint_torque_Nm, |ω_i| > max_gyro_rad_s, |a_i| > max_acc_m_s2, | |quat| − 1 | > quat_norm_tolerance,
+      q beyond a joint limit by more than joint_sensor_slack_rad) raises SW_FAULT_SENSOR_RANGE. Either gives
+      level kDamping at once and sensors_usable = false for that frame, and only for such frames.
+    source: "issue 3 §3 (non-finite or out-of-range sensors); brief policy row 1"
+    verification: >-
+      test — safety_monitor poisons every element of every sensor field with NaN, +inf and −inf, nulls every array,
+      and puts each range just outside and just inside its bound; safety_properties compares sensors_usable with an
+      independent judgement of every random frame
+    tests: [safety_monitor, safety_properties]
+  - id: SW-SAFE-002
+    statement: >-
+      The sensor condition ends by itself after recover_ticks consecutive usable frames (kDamping and its sensor bits
+      until then, sensors_usable = true on those frames); when an episode accumulates sensor_fault_ticks_to_latch
+      unusable frames the monitor latches kSafeStop (SW_FAULT_LATCHED), and clear() is refused until the last frame is
+      usable, after which the episode's damping stage ends after recover_ticks usable frames.
+    source: "brief policy row 1 (frames valid for recover_ticks → continue; persists → latched safe stop)"
+    verification: >-
+      test — safety_monitor: exact tick counts of the way back, latch after 99/100 bad frames, latch of a sensor bad
+      every other frame, no latch for separate episodes, clear refusal and the damping stage after clear
+    tests: [safety_monitor]
+  - id: SW-SAFE-003
+    statement: >-
+      Sensor time: after the first frame following construction or reset() (which only sets the reference time),
+      dt = time_s − previous finite time_s ≤ 0 (stale or backwards) or dt > max_sensor_gap_s raises
+      SW_FAULT_SENSOR_TIME with the sensor-fault action; the reference follows every finite time stamp. The monitor
+      reads no clock.
+    source: "issue 3 §3 (stale or non-monotonic sensor time, time injected); brief time-fault semantics"
+    verification: >-
+      test — safety_monitor injects a repeated, a backwards and a 10.1 ms gap frame, accepts a 9.9 ms gap and an
+      arbitrary first time, and a clock restart after reset(); inspection — src/safety has no clock call
+    tests: [safety_monitor]
+  - id: SW-SAFE-004
+    statement: >-
+      On a usable frame with base roll or pitch (ZYX, yaw-independent) beyond max_roll_pitch_rad the monitor latches
+      kSafeStop with SW_FAULT_ATTITUDE; it stays latched when the attitude returns, and clear() succeeds only when the
+      last frame is usable and within the bound.
+    source: "issue 3 §3 (base roll/pitch beyond a configured bound); brief policy row 2 (the robot is falling)"
+    verification: >-
+      test — safety_monitor tilts ±30.5° in roll and in pitch at 60° yaw (29.5° passes, yaw alone passes), checks
+      the latch, the refusal at 30.5° and with an unusable frame, and the clear at 0°; safety_properties asserts
+      kSafeStop after any such frame until a successful clear
+    tests: [safety_monitor, safety_properties]
+  - id: SW-SAFE-005
+    statement: >-
+      A joint beyond its model limit by more than joint_limit_margin_rad raises SW_FAULT_JOINT_LIMIT at kDegraded,
+      by more than twice the margin at kDamping; the condition ends only after recover_ticks usable frames with every
+      joint within its limits.
+    source: "issue 3 §3 (joint limits); brief policy row 3"
+    verification: >-
+      test — safety_monitor for both limits of all 12 joints (0.9, 1.1, 2.1 margins, hysteresis inside the margin,
+      exact way back); safety_properties checks the minimum level and the recovery count on random excursions
+    tests: [safety_monitor, safety_properties]
+  - id: SW-SAFE-006
+    statement: >-
+      A joint reported saturated on consecutive usable frames spanning saturation_time_s raises
+      SW_FAULT_TORQUE_SATURATION at kDegraded; a break restarts that joint's timer, joints do not add up; the
+      condition ends after recover_ticks usable frames with no joint saturated.
+    source: "issue 3 §3 (sustained torque saturation); brief policy row 4"
+    verification: test — safety_monitor (499 ms no fault, 500 ms fault, broken saturation never faults, way back)
+    tests: [safety_monitor]
+  - id: SW-SAFE-007
+    statement: >-
+      The controller bits SW_FAULT_QP, SW_FAULT_WRENCH_RESIDUAL, SW_FAULT_HALT and SW_FAULT_NO_STANCE (the WBC's
+      degrading set) raise a kDegraded condition on any frame and are held in faults until recover_ticks usable
+      frames without them (or a successful clear()); SW_FAULT_TORQUE_CLAMPED and SW_FAULT_REFERENCE are passed
+      through for their tick without a level; any other controller bit is ignored.
+    source: "issue 3 §3 (QP faults and large wrench residuals); brief policy row 5"
+    verification: >-
+      test — safety_monitor per bit (exact way back, restart during recovery, no recovery on unusable frames,
+      foreign bits ignored); safety_properties with random 32-bit controller words checks every bit is held
+      until its way back
+    tests: [safety_monitor, safety_properties]
+  - id: SW-SAFE-008
+    statement: >-
+      A foot that the gait expects in stance and the estimator sees in contact, with slip speed above slip_speed_m_s
+      (or NaN) on usable frames spanning slip_time_s, raises SW_FAULT_FOOT_SLIP at kDegraded, ending after
+      recover_ticks usable frames without such a foot.
+    source: "issue 3 §3 (estimated foot slip); brief policy row 6"
+    verification: test — safety_monitor (threshold time, NaN speed, swing and out-of-contact feet excluded, way back)
+    tests: [safety_monitor]
+  - id: SW-SAFE-009
+    statement: >-
+      A foot the gait expects in stance that the estimator sees out of contact for contact_loss_time_s raises
+      SW_FAULT_CONTACT_LOSS at kDegraded, ending after recover_ticks usable frames with contact on every
+      expected-stance foot; legs not expected in stance are not judged.
+    source: "issue 3 §3 (unexpected loss of contact); brief policy row 7, with a recover_ticks hysteresis"
+    verification: test — safety_monitor (debounce, bouncing foot no fault, swing leg no fault, way back)
+    tests: [safety_monitor]
+  - id: SW-SAFE-010
+    statement: >-
+      SafetyInput::no_ground raises SW_FAULT_NO_GROUND at kDegraded, held until clear().
+    source: "brief policy row 8 (the gait holds; cleared by sw_clear_faults)"
+    verification: test — safety_monitor (5000 ticks held, cleared by clear())
+    tests: [safety_monitor]
+  - id: SW-SAFE-011
+    statement: >-
+      SafetyInput::estop latches kSafeStop with SW_FAULT_ESTOP; clear() ends it (the e-stop is not a condition that
+      holds), and an e-stop still asserted latches again on the next tick.
+    source: "brief policy row 9"
+    verification: test — safety_monitor (exact faults word, held 1500 ticks, clear, re-latch)
+    tests: [safety_monitor]
+  - id: SW-SAFE-012
+    statement: >-
+      The decision's level is the most severe active condition, and faults contains every active condition's bits,
+      SW_FAULT_DAMPING exactly when the level is kDamping or kSafeStop and SW_FAULT_LATCHED exactly when kSafeStop;
+      no degraded condition lowers or masks a damping or latched one.
+    source: "issue 3 §3 (actions ordered by severity); brief decision rule"
+    verification: >-
+      test — safety_monitor stacks degraded, damping and latched conditions and unwinds them; safety_properties
+      checks the bit/level identities and minimum levels on every random tick
+    tests: [safety_monitor, safety_properties]
+  - id: SW-SAFE-013
+    statement: >-
+      clear() returns false and changes nothing while a latching condition holds (sensor or attitude latch with the
+      last frame unusable, attitude latch with the attitude beyond the bound); otherwise it drops the latch, the
+      e-stop, no-ground and the controller conditions, keeps the conditions with their own way back, and returns true.
+    source: "brief interface (clear: true if no latching condition holds now, else nothing changes)"
+    verification: >-
+      test — safety_monitor (refusals leave level, latch and counters unchanged; kept contact-loss condition);
+      safety_properties asserts refusal and no-change on random sequences
+    tests: [safety_monitor, safety_properties]
+  - id: SW-SAFE-014
+    statement: >-
+      counters() gives per-fault-bit tick counts (index = bit), per-level entries and ticks, unusable frames, clears,
+      clear refusals and resets; level ticks sum to ticks; reset() keeps the counters.
+    source: "issue 3 §3 (every fault counted); brief interface"
+    verification: test — safety_monitor checks exact counts in each injection; safety_properties checks the sums
+    tests: [safety_monitor, safety_properties]
+  - id: SW-SAFE-015
+    statement: >-
+      The SW_FAULT_* values the monitor uses are those of include/steepwalk/steepwalk.h (the header is included, not
+      copied); level_name() gives "continue", "degraded", "damping", "safe_stop" and "unknown".
+    source: "brief (must use exactly those bit values)"
+    verification: test — safety_monitor/bit_values_are_the_abi_header; static_asserts in src/safety
+    tests: [safety_monitor]
+  - id: SW-SAFE-016
+    statement: >-
+      check(), clear() and reset() are noexcept and allocate nothing.
+    source: "docs/architecture.md real-time rules 1–2; brief (check every tick, noexcept, allocation-free)"
+    verification: >-
+      test — safety_allocation: static_asserts on noexcept; 20 000 ticks visiting every level with clear() and reset()
+      under AllocationGuard count 0 allocations (operator new everywhere, malloc in non-sanitizer builds)
+    tests: [safety_allocation]
+  - id: SW-SAFE-017
+    statement: >-
+      SafetyConfig::validate() (and the SafetyMonitor constructor) throws std::invalid_argument
+      "SafetyConfig: <key> = <value> is out of range; allowed: <range>" for every key outside its documented range,
+      NaN included.
+    source: "common rules (configuration validated once, message naming key, value and range); docs/safety.md"
+    verification: test — safety_config compares the exact message for every key, several bad values each
+    tests: [safety_config]
+  - id: SW-SAFE-018
+    statement: >-
+      reset() makes the monitor as new: every condition, timer and latch dropped, the next frame only sets the
+      reference time.
+    source: "brief interface (reset: as new, e.g. after sw_set_terrain re-initialises)"
+    verification: test — safety_monitor (reset after a latched, degraded state gives continue and no time fault)
+    tests: [safety_monitor]
+  - id: SW-SAFE-019
+    statement: >-
+      Over random sequences of sensor frames (valid, non-finite, out of range, stale, backwards, gaps), attitudes,
+      joint excursions, controller words, contact, slip, no-ground, e-stop, clear() and reset() calls, the monitor
+      never crashes, its level is never below what the evidence demands, no way back completes in fewer than
+      recover_ticks usable ticks, and after reset() it decides exactly as a newly constructed monitor.
+    source: "brief (RapidCheck property: never below the most severe active condition's action, never crash)"
+    verification: >-
+      test — safety_properties (RC_PARAMS seed=31415, 300 cases of up to 1500 ticks, per-case fault rates from quiet
+      to stormy; also under ASan/UBSan)
+    tests: [safety_properties]
+
+  # Requirements for the state estimator (helper "estimation"; IDs SW-EST-001 … SW-EST-099). Issue 3 §2.
+  # The lead merges this draft into spec/requirements.yaml.
+  - id: SW-EST-001
+    statement: >-
+      StateEstimator estimates the force of the ground on each foot as f_i = −J_i⁻ᵀ(τ_leg,i − g_leg,i(q)) in B, with
+      g_leg from HyqModel::leg_gravity_torques for gravity R_WBᵀ(0, 0, −9.81), solved as the 3×3 system
+      J_iᵀ x = τ − g_leg (partial-pivot LU, no explicit inverse), rotated to W; normal_force_N = f_W · n_i.
+    source: "paper Sec. 4.1 (f_i ≃ −J_i⁻ᵀ τ_leg,i); issue 3 §2 (leg gravity torques removed)"
+    verification: >-
+      test — estimation_forces: for random q within the limits, random orientation and random forces (|f_k| ≤ 800 N),
+      τ = g_leg − Jᵀf; the estimate from reset() and from update() equals f within 1e-9(1 + |f|) (LU error bound)
+      Closed loop: estimation_sim_stand compares the estimate with the simulator's contact forces (flat, 50° groove): normal error < 25 N (observed 9 N)
+    tests: [estimation_forces, estimation_sim_stand]
+  - id: SW-EST-002
+    statement: >-
+      The leg's own weight is removed from the force estimate: a leg carrying no ground force (τ = g_leg) reads a
+      zero force and leaves contact.
+    source: "issue 3 §2 (63 N of leg weight against 300 N foot loads)"
+    verification: >-
+      test — estimation_forces/leg_weight_is_removed: hanging legs read |f| < 1e-9 N and no contact, while the
+      paper's plain −J⁻ᵀτ would read more than 20 N in total (checked in the same test)
+    tests: [estimation_forces]
+  - id: SW-EST-003
+    statement: >-
+      Where σ_min of a foot Jacobian is below sigma_min_m (default 0.02 m/rad) the force estimate of that foot is
+      marked invalid (force_valid false), its last valid value is kept, the contact debounce is frozen, and the tick
+      is counted (counters().singular_jacobian).
+    source: "issue 3 §2 (no inverses of near-singular matrices); Sec. 3.3 singularity guard"
+    verification: >-
+      test — estimation_forces: random poses check force_valid ⇔ σ_min ≥ threshold; a straight LF knee keeps the
+      previous force bit-for-bit, the other legs are still estimated, the counter rises by one
+    tests: [estimation_forces]
+  - id: SW-EST-004
+    statement: >-
+      A foot's contact state flips from off to on after contact_debounce_ticks consecutive ticks with normal force
+      above contact_on_N, and from on to off after as many consecutive ticks below contact_off_N (hysteresis
+      on > off ≥ 0; defaults 60 N, 25 N, 3 ticks); every flip is counted.
+    source: "paper Sec. 4.1 (threshold on the normal component of the GRF); issue 3 §2 (hysteresis)"
+    verification: >-
+      test — estimation_contact: a scripted force sequence on a 30° slope (with a tangential component that must
+      not count) against the expected state per tick and the flip count; random sequences and random thresholds
+      against a reference state machine (RapidCheck)
+      Closed loop: estimation_sim_stand: every foot stays in contact while standing in the simulator
+    tests: [estimation_contact, estimation_sim_stand]
+  - id: SW-EST-005
+    statement: >-
+      EstimatorConfig::validate() (also called by the StateEstimator constructor) rejects every out-of-range or
+      non-finite parameter, among them contact_on_N ≤ contact_off_N, with std::invalid_argument naming the key, the
+      value and the allowed range.
+    source: "common rules (configuration-time validation); issue 3 §1 (errors name key, value and range)"
+    verification: "test — estimation_contact/configuration_is_validated: one case per key, message checked for key and value"
+    tests: [estimation_contact]
+  - id: SW-EST-006
+    statement: >-
+      reset() starts standing on four feet: all contacts on and all feet anchored at their FK positions, base
+      (x, y) = (0, 0) and base height such that the mean height of the four contact points (sphere centre − r·n_i)
+      is 0, velocity zero, heading = horizontal projection of the base x axis from the IMU, distance 0.
+    source: "paper Sec. 4.2 (the robot starts with all four feet in contact); issue 3 §2"
+    verification: >-
+      test — estimation_standing (property: random attitude, pose and normals up to 60°) checks each item
+      independently of the code (contact points from foot_position); estimation_odometry checks the reset height
+      against the synthetic truth (≤ 2 mm)
+    tests: [estimation_standing, estimation_odometry]
+  - id: SW-EST-007
+    statement: >-
+      Base position by leg odometry over the stance feet (expected stance AND contact): a foot's world position is
+      latched when it enters stance, from the feet already in stance; the base position is the mean of
+      anchor − R_WB p_foot,B(q), fused with the IMU prediction; over a walk the distance walked is within 2 % of the
+      truth.
+    source: "issue 3 §2 (leg odometry fused with the IMU; distance within 2 %)"
+    verification: >-
+      test — estimation_odometry: synthetic static walks from the model (feet fixed in W, legs swinging one at a
+      time, q by IK, q̇ by finite differences, noisy and biased IMU, noisy q and τ): 2.5 m at 0.01 m/s at 1 kHz and
+      1 m at 0.05 m/s with a 4 ms tick: distance within 2 %, displacement error ≤ 5 mm, every touchdown re-anchored;
+      a noise-free walk within 0.1 mm
+      Closed loop: estimation_sim_stand: base displacement within 5 mm of the simulator truth over a 5 cm sway (observed 2.5 mm)
+    tests: [estimation_odometry, estimation_odometry_groove_length, estimation_sim_stand]
+  - id: SW-EST-008
+    statement: >-
+      Base velocity from the stance feet kinematics v = −R_WB(J q̇) − ω_W × R_WB p_foot (averaged) fused with the
+      IMU (complementary filter: prediction with a_W = R_WB acc_B + g, correction with gains that do not depend on
+      the tick rate); orientation from the IMU; ω_W = R_WB gyro_B.
+    source: "issue 3 §2"
+    verification: >-
+      test — estimation_odometry: RMS velocity error ≤ 6 mm/s with noise, ≤ 0.1 mm/s noise-free, at 1 ms and 4 ms
+      ticks. Closed loop: estimation_sim_stand: RMS velocity error < 10 mm/s against the simulator truth (observed 1.2 mm/s)
+    tests: [estimation_odometry, estimation_odometry_groove_length, estimation_sim_stand]
+  - id: SW-EST-009
+    statement: >-
+      com_W is the whole-robot CoM of the model at the measured q (legs included) placed by the estimated base
+      pose; com_vel_W its velocity (base velocity, rotation, and the rate of the CoM in B).
+    source: "paper Sec. 4.2 (neglecting the legs' weight in the CoM caused a failure); issue 3 §2"
+    verification: >-
+      test — estimation_standing/com_includes_the_legs (com_W − base = R com(q), differs from the trunk CoM, the
+      rate term follows moving legs within 5 %); estimation_odometry: RMS CoM velocity error ≤ 12 mm/s over the walks
+    tests: [estimation_standing, estimation_odometry]
+  - id: SW-EST-010
+    statement: >-
+      distance_walked_m = (base_pos_W − base_pos_W at reset) · heading, heading the base x axis at reset projected
+      on the horizontal plane and normalised.
+    source: "issue 3 §2 (the distance walked)"
+    verification: "test — estimation_standing (heading, IMU-only displacement along it); estimation_odometry (against the truth)"
+    tests: [estimation_standing, estimation_odometry]
+  - id: SW-EST-011
+    statement: >-
+      With no foot in stance the base position and velocity are integrated from the IMU alone and every such tick
+      is counted (counters().no_stance_ticks); standing with a biased IMU the leg odometry keeps the position
+      (no drift).
+    source: "issue 3 §2 (never in a static walk: integrate the IMU and count it)"
+    verification: >-
+      test — estimation_standing: constant acceleration integrated exactly (1e-9) and counted per tick; 20 s
+      standing with a 0.27 m/s² accelerometer bias stays within 2 mm
+    tests: [estimation_standing]
+  - id: SW-EST-012
+    statement: >-
+      foot_slip_speed is the low-passed magnitude of the tangential (in the terrain plane) velocity of each stance
+      foot, v̂ + ω × R p_foot + R J q̇; 0 for feet not in stance.
+    source: "issue 3 §3 (the safety monitor's estimated foot slip)"
+    verification: >-
+      test — estimation_standing: one foot sliding at 0.1 m/s reads 0.075 m/s (others 0.025 m/s, v̂ averages the
+      feet) within 0.01 m/s; estimation_odometry: no stance foot reads more than 0.05 m/s during the noisy walks
+    tests: [estimation_standing, estimation_odometry, estimation_odometry_groove_length]
+  - id: SW-EST-013
+    statement: >-
+      reset(), update(), set_expected_stance(), state() and counters() are noexcept; reset() and update() allocate
+      no memory, on every path (rejected frame, invalid dt, singular Jacobian, invalid normal).
+    source: "common rules (never allocate on a real-time path); docs/architecture.md"
+    verification: "test — estimation_robustness: static_assert noexcept; AllocationGuard around 1000 updates counts 0"
+    tests: [estimation_robustness]
+  - id: SW-EST-014
+    statement: >-
+      A frame time difference that is ≤ 0 or not finite is replaced by nominal_dt_s (1 ms) and counted
+      (counters().invalid_dt); a gap above max_dt_s (50 ms) is clamped and counted (counters().clamped_dt).
+    source: "issue 3 §2 / brief (if dt ≤ 0 or not finite, treat as 1 ms and count it)"
+    verification: "test — estimation_robustness/bad_time_steps_are_replaced_and_counted: counts and integrated dt checked"
+    tests: [estimation_robustness]
+  - id: SW-EST-015
+    statement: >-
+      A frame with a non-finite value, a quaternion whose norm is farther than quat_norm_tolerance from 1, an
+      accelerometer or gyro reading beyond its configured range, or whose result would not be finite is dropped
+      whole and counted (counters().rejected_frames); a non-finite or non-unit normal is replaced by the last valid
+      one and counted. The state never becomes non-finite and good frames are accepted again afterwards.
+    source: "brief (never produce NaN); docs/STYLE.md (safety checks are behaviour)"
+    verification: >-
+      test — estimation_robustness: RapidCheck sequences with NaN, ±inf, ±1e300 in random fields, random
+      quaternion norms and bad normals: state finite after every frame, the rejections counted, recovery
+    tests: [estimation_robustness]
+
+  # Requirements for steepwalk::gait, the static walk's motion generation (helper "gait"; IDs SW-GAIT-001 … 099).
+  # The lead merges this draft into spec/requirements.yaml. Readings of the paper: docs/gait.md.
+  - id: SW-GAIT-001
+    statement: >-
+      StaticWalk runs the state machine of Fig. 4: move-CoM for t_mcom (4 s), unload for t_load (2.5 s), swing (t_sw =
+      2 s nominal, ended by contact or by the search), load for t_load (2.5 s), then the next leg of
+      ControllerConfig::gait_sequence (RH, RF, LH, LF); phase() reports the sw_phase values stand 0, move-CoM 1,
+      unload 2, swing 3, load 4, and swing_leg() the leg of the current step.
+    source: "paper Sec. 3, Fig. 4, Table 1, Appendix A (gait sequence); issue 5 §1"
+    verification: "test: gait_unit state_machine_timings_and_sequence times every phase on a kinematic robot at 1 kHz"
+    tests: [gait_unit]
+  - id: SW-GAIT-002
+    statement: >-
+      In move-CoM the desired CoM follows a 5th-order polynomial from the current desired CoM state (position,
+      velocity, acceleration) to the target at rest in t_mcom, and its position, velocity and acceleration are written
+      to ControlInput::desired every tick; the desired base orientation is the start yaw with zero roll and pitch and
+      zero angular velocity and acceleration.
+    source: "paper Sec. 3.1 (minimum-jerk spline), Sec. 4.2.1 (base horizontal)"
+    verification: >-
+      test: gait_unit min_jerk_spline_meets_its_boundary_conditions (boundary states, 15/8 Δ/T peak speed,
+      derivative) and com_target_placement_and_spline (start, end at rest, peak speed, R_d = I)
+    tests: [gait_unit]
+  - id: SW-GAIT-003
+    statement: >-
+      The CoM target of a step lies at stability_margin_m (d = 0.09 m) from the midpoint of the largest edge of the
+      horizontal support triangle of the three future stance contacts, along that edge's inward normal, at the current
+      desired CoM height; it is walked towards the support region's centroid until it lies region_margin_m inside the
+      region polygon; then the 3-foot GRF QP (control::GrfOptimizer) must hold the weight there (certified, residual
+      ≤ target_check_residual·m g), otherwise the target moves towards the centroid, each move counted.
+    source: "paper Sec. 3.1, Fig. 5 and Fig. 10; issue 5 §1 (check before unloading); reading in docs/gait.md"
+    verification: >-
+      test: gait_unit com_target_placement_and_spline recomputes the distance to the edge and the perpendicular
+      through its midpoint, and checks forces_exist() true at the target and false far outside
+    tests: [gait_unit]
+  - id: SW-GAIT-004
+    statement: >-
+      compute_support_region() returns the static-equilibrium region of the CoM over three contacts with friction
+      pyramids (the controller's μ', tangents and normal bounds) by Bretl & Lall's iterative projection (LPs max dᵀc
+      over forces and CoM, solved by a fixed-size two-phase simplex): a convex counter-clockwise polygon whose every
+      vertex carries forces satisfying Σf = m g ẑ, zero moment about the CoM and the pyramid and bound rows, with
+      outer − inner area ≤ the tolerance; on flat ground it is the contact triangle for any μ; on slopes it shrinks
+      with μ and is reported infeasible below the slope's friction angle.
+    source: "paper Sec. 3.1 and its ref. [3] (Bretl & Lall 2008); issue 5 §1"
+    verification: >-
+      test: gait_support_region — the triangle oracle (flat, μ 0.05 and 50), a 30° slope (μ 1 > 0.6 > infeasible at
+      0.5), the 50° groove with both pyramids cross-checked with the controller's QP inside and 3 cm outside, and a
+      RapidCheck property over random feet, normals and μ (vertex equilibria, convexity, containment on flat ground,
+      monotone in μ)
+    tests: [gait_support_region]
+  - id: SW-GAIT-005
+    statement: >-
+      reset(), walk(), halt(), update() and the queries are noexcept and allocate nothing (the support-region LPs and
+      the target QP checks included); time comes only from GaitInput::time_s; the constructor validates and sizes
+      everything.
+    source: "docs/architecture.md real-time rules; brief of the gait helper"
+    verification: "test: gait_unit update_allocates_nothing runs 12 s of walking (a whole step) under AllocationGuard"
+    tests: [gait_unit]
+  - id: SW-GAIT-006
+    statement: >-
+      During unload the swing leg stays in stance while its f_max follows a minimum-jerk spline from the estimated
+      normal force at the start of the unload to 0 in t_load, with f_min ramped to 0 with it, written every tick; the
+      other legs keep f_min_N and f_max = f_max_mass_multiple·m.
+    source: "paper Sec. 3.2; issue 5 §1"
+    verification: "test: gait_unit unload_and_load_ramps compares every tick with the min-jerk formula"
+    tests: [gait_unit]
+  - id: SW-GAIT-007
+    statement: >-
+      At touchdown the leg returns to stance and during load its f_max follows a minimum-jerk spline from 0 to
+      10·m N in t_load (f_min from 0 to f_min_N), written every tick.
+    source: "paper Sec. 3.2 (the 10m of the paper); issue 5 §1"
+    verification: "test: gait_unit unload_and_load_ramps compares every tick with the min-jerk formula"
+    tests: [gait_unit]
+  - id: SW-GAIT-008
+    statement: >-
+      Driving the WholeBodyController (a pure function of its input) through lift-off and touchdown, the largest joint
+      torque step between two ticks stays below 1 N m within 50 ms of lift-off and below 3 N m within 50 ms of
+      touchdown, and the controller's slew limiter never engages.
+    source: "paper Sec. 3.2 (no torque discontinuity when a contact breaks or makes); issue 5 §1"
+    verification: >-
+      test: gait_unit no_torque_jump_across_liftoff_and_touchdown (24 s, two steps, on the kinematic robot; measured
+      0.015 N m and 1.7 N m); the closed loop reports its largest step too
+    tests: [gait_unit]
+  - id: SW-GAIT-009
+    statement: >-
+      The swing target is stepLoff (0.11 m) forward of the hip at the start of the swing along the walking direction
+      projected on the plane of the foot's surface normal; the lateral and normal coordinates are those of the
+      lift-off point.
+    source: "paper Sec. 3.3 (step length w.r.t. the hip), Fig. 5; reading in docs/gait.md"
+    verification: "test: gait_unit swing_shape_clearance_and_touchdown_point recomputes the target from the hip"
+    tests: [gait_unit]
+  - id: SW-GAIT-010
+    statement: >-
+      The swing path (C² piecewise quintic through lift-off, via-point and pre-touchdown knots) reaches the step height
+      stepH along the surface normal at the via point, stays above the lift-off plane until the end, never moves
+      backwards, ends at the target moving along −n at the search speed; the swing joint references are the model's
+      IK of the desired foot position in B, with rates J⁻¹ṗ_B.
+    source: "paper Sec. 3.3, Fig. 5"
+    verification: "test: gait_unit swing_shape_clearance_and_touchdown_point (heights, FK of the references = path)"
+    tests: [gait_unit]
+  - id: SW-GAIT-011
+    statement: >-
+      From the via point on, an estimated normal force above touchdown_force_N ends the swing (early touchdown,
+      counted) and starts the load; a force before the via point does not.
+    source: "paper Sec. 3.3 (stop early on contact during the downward motion), Sec. 4.1 (force threshold)"
+    verification: "test: gait_unit early_touchdown_ends_the_swing, contact_before_the_apex_is_ignored"
+    tests: [gait_unit]
+  - id: SW-GAIT-012
+    statement: >-
+      Without contact at the end of the nominal swing the foot moves along −n at search_speed_m_s until contact, the
+      search limit, the IK workspace limit or σ_min(J_foot) < sigma_min_stop_m; the last three raise the latched
+      no-ground event: the leg stays in the air (never loaded), the walk ends, the phase is stand, walk() is refused
+      until reset().
+    source: "paper Sec. 3.3 (searching motion, σ_min guard); issue 5 §1 (no ground is a defined event)"
+    verification: "test: gait_unit no_ground_search_is_a_defined_event (constant speed, stop reason, latching)"
+    tests: [gait_unit]
+  - id: SW-GAIT-013
+    statement: >-
+      halt() stops the walk safely: a move-CoM goes to stand without a velocity jump, an unloading leg is loaded again
+      without swinging, a swinging leg finishes (touchdown or search) and loads; then stand, with the CoM splined to
+      the four feet's centroid; walk() is refused until reset().
+    source: "brief of the gait helper; issue 5 §1"
+    verification: "test: gait_unit halt_finishes_the_step_then_stands (the three cases)"
+    tests: [gait_unit]
+  - id: SW-GAIT-014
+    statement: >-
+      walk(d) starts a walk of d metres along the start heading, or extends a running one by d; it refuses a
+      negative or non-finite d; the walk ends at the end of the step in which the estimated forward CoM travel reaches
+      the target, and the robot stands.
+    source: "issue 5 §1 (sw_walk(distance), stop when the estimated distance is reached)"
+    verification: "test: gait_unit walk_distance_and_arguments"
+    tests: [gait_unit]
+  - id: SW-GAIT-015
+    statement: >-
+      GaitConfig::validate() (also called by the StaticWalk constructor, with ControllerConfig::validate()) throws
+      std::invalid_argument naming the key, its value and the allowed range of the first bad parameter.
+    source: "common rules (configuration-time validation)"
+    verification: "test: gait_unit gait_config_validation_names_the_key"
+    tests: [gait_unit]
+  - id: SW-GAIT-016
+    statement: >-
+      With height_correction (default on), during load the desired CoM height is splined (minimum jerk, t_load) to
+      h_d = height_m above the mean foot-centre height of the four feet.
+    source: "paper Sec. 3.4, eq. 12 (h_d measured at the CoM); reading in docs/gait.md"
+    verification: "test: gait_unit height_correction_during_load (every tick against the formula; off keeps z)"
+    tests: [gait_unit]
+  - id: SW-GAIT-017
+    statement: >-
+      In the simulator on flat ground, fed from ground truth, StaticWalk + WholeBodyController walk 0.5 m and stand:
+      true CoM progress ≥ 0.45 m, |roll|, |pitch| < 20°, stance-foot slip ≤ 2 cm, every tick ok.
+    source: "brief of the gait helper (closed loop); issue 5 §3 criteria"
+    verification: "test: gait_closed_loop flat_ground_half_metre (release-only; prints the real-time factor)"
+    tests: [gait_closed_loop]
+  - id: SW-GAIT-018
+    statement: >-
+      In the simulator's 50° groove (controller μ 0.5, wall μ 1.0, URDF torque limits), with the paper's controller
+      settings and again with the controller's torque-limit rows on, one full gait cycle (46 s) makes forward progress
+      (> 0.08 m) with |roll|, |pitch| < 20°, base drop < 0.15 m and stance-foot slip ≤ 2 cm.
+    source: "paper Sec. 4.2; brief of the gait helper (closed loop)"
+    verification: "test: gait_closed_loop groove_50_deg_one_gait_cycle and ..._torque_rows (release-only)"
+    tests: [gait_closed_loop]

@@ -3,5 +3,9 @@
 #   the C ABI (steepwalk::steepwalk) composes the tick. sim/ and the adapter use the core, never the reverse.
 add_subdirectory(qp)
 add_subdirectory(model)
+add_subdirectory(estimation)
+add_subdirectory(safety)
 add_subdirectory(control)
+add_subdirectory(gait)
+add_subdirectory(abi)
 add_subdirectory(cli)

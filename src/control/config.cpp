@@ -168,6 +168,8 @@ const std::vector<std::pair<std::string, Setter>>& setters() {
       {"f_min_N", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.f_min_N = as_double(k, n); }},
       {"f_max_mass_multiple",
        [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.f_max_mass_multiple = as_double(k, n); }},
+      {"stance_leg_gravity",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.stance_leg_gravity = as_bool(k, n); }},
       {"torque_limit_constraints",
        [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.torque_limit_constraints = as_bool(k, n); }},
       {"qp_kkt_tolerance",

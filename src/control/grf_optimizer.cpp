@@ -166,11 +166,11 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
     hi_[r + 4] = k.f_max_N;
 
     if (config_.torque_limit_constraints) {
-      // −τ_max ≤ τ_i = −J_iᵀ f_i ≤ τ_max (eq. 9 per leg), after all friction rows.
+      // −τ_max ≤ τ_i = τ_offset − J_iᵀ f_i ≤ τ_max (eq. 9 per leg), after all friction rows.
       const int rt = m_ + kTorqueRowsPerContact * i;
       C_.block<3, 3>(rt, 3 * i) = -k.jacobian_W.transpose();
-      lo_.segment<3>(rt) = -k.tau_max_Nm;
-      hi_.segment<3>(rt) = k.tau_max_Nm;
+      lo_.segment<3>(rt) = -k.tau_max_Nm - k.tau_offset_Nm;
+      hi_.segment<3>(rt) = k.tau_max_Nm - k.tau_offset_Nm;
     }
   }
 
@@ -241,7 +241,7 @@ const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noe
       bool violated = false;
       for (int i = 0; i < scene.num_contacts && !violated; ++i) {
         const GrfContact& k = scene.contacts[static_cast<std::size_t>(i)];
-        const Vec3 tau = -k.jacobian_W.transpose() * x_.segment<3>(3 * i);
+        const Vec3 tau = k.tau_offset_Nm - k.jacobian_W.transpose() * x_.segment<3>(3 * i);
         for (int j = 0; j < 3; ++j)
           if (std::abs(tau[j]) > k.tau_max_Nm[j]) violated = true;
       }

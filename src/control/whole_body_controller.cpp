@@ -160,6 +160,8 @@ void WholeBodyController::solve_grf(const ControlInput& in, const CentroidalStat
     k.jacobian_W = model_.contact_jacobian(l, in.q, R, in.normal_W[u]).block<3, 3>(0, 6 + 3 * leg);
     jacobian_W_[u] = k.jacobian_W;
     if (config_.torque_limit_constraints) k.tau_max_Nm = model_.torque_limits(l, q_leg);
+    k.tau_offset_Nm = config_.stance_leg_gravity ? model_.leg_gravity_torques(l, q_leg, R.transpose() * kGravityW)
+                                                 : Vec3::Zero();
     scene_leg_[static_cast<std::size_t>(c)] = leg;
     ++c;
   }
@@ -331,10 +333,12 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
     const Vec3 qd_leg = leg_vec(in.qd, leg);
     if (in.stance[u]) {
       out.grf_W[u] = held_f_W_[u];
-      // Eq. 9: τ_ff = −J_iᵀ f_i (J of the contact point, f in W; the Jacobian carries R_WB, i.e. f rotated into B).
+      // Eq. 9: τ_ff = −J_iᵀ f_i (J of the contact point, f in W; the Jacobian carries R_WB, i.e. f rotated into B),
+      // plus the leg's own gravity torques when stance_leg_gravity (config.hpp: the joint rows of Sᵀτ = g − J_cᵀ f).
       // The WBC tick already has the Jacobian; held ticks re-map the held force with the current one.
       if (!run_wbc) jacobian_W_[u] = model_.contact_jacobian(l, in.q, R, in.normal_W[u]).block<3, 3>(0, 6 + 3 * leg);
       out.tau_ff.segment<3>(3 * leg) = -jacobian_W_[u].transpose() * out.grf_W[u];
+      if (config_.stance_leg_gravity) out.tau_ff.segment<3>(3 * leg) += model_.leg_gravity_torques(l, q_leg, gravity_B);
       // Sec. 3.1 references in closed form, then IK.
       const Vec3 p_B = stance_foot_reference_B(anchor_W_[u], in.desired.com_W, in.desired.R_WB, com_offset_B_);
       const Vec3 v_B = stance_foot_velocity_B(anchor_W_[u], in.desired.com_W, in.desired.com_vel_W, in.desired.R_WB,

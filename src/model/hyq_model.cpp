@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -261,17 +262,36 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
 Vec3 HyqModel::foot_offset(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].foot_origin.xyz; }
 
 void HyqModel::leg_frames(Leg leg, const Vec3& q_leg, LegFrames& f) const noexcept {
+  LegFramesMemo& memo = memo_[static_cast<std::size_t>(leg)];
+  if (memo.valid && std::memcmp(memo.q_leg.data(), q_leg.data(), sizeof(double) * 3) == 0) {
+    f = memo.frames;
+    return;
+  }
   Mat3 R_prev = Mat3::Identity();  // the trunk frame is B
   Vec3 p_prev = Vec3::Zero();
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const Body& b = bodies_[body_index(leg, j)];
     f.p[j] = p_prev + R_prev * b.p_parent_joint;
     const Mat3 R_joint = R_prev * b.R_parent_joint;
-    f.axis_B[j] = R_joint * b.axis_joint;
-    f.R[j] = R_joint * rotation_about_axis(b.axis_joint, q_leg[j]);
+    if (b.axis_joint == Vec3::UnitZ()) {
+      // HyQ's joints all turn about their frame's z axis: R_joint · Rz(q) by columns, one sincos, no Rodrigues
+      // (this is the innermost loop of every kinematic query of the tick).
+      const double c = std::cos(q_leg[j]);
+      const double s = std::sin(q_leg[j]);
+      f.axis_B[j] = R_joint.col(2);
+      f.R[j].col(0) = c * R_joint.col(0) + s * R_joint.col(1);
+      f.R[j].col(1) = c * R_joint.col(1) - s * R_joint.col(0);
+      f.R[j].col(2) = R_joint.col(2);
+    } else {
+      f.axis_B[j] = R_joint * b.axis_joint;
+      f.R[j] = R_joint * rotation_about_axis(b.axis_joint, q_leg[j]);
+    }
     R_prev = f.R[j];
     p_prev = f.p[j];
   }
+  memo.frames = f;
+  memo.q_leg = q_leg;
+  memo.valid = true;
 }
 
 void HyqModel::body_poses(const JointVector& q, std::array<Mat3, kNumBodies>& R_B,

@@ -14,7 +14,7 @@ steepwalk_add_test(control_wbc
   SOURCES control_wbc_test.cpp
   LIBS steepwalk::control steepwalk_testing
   REQS SW-CTRL-003 SW-CTRL-004 SW-CTRL-011 SW-CTRL-012 SW-CTRL-013 SW-CTRL-014 SW-CTRL-015 SW-CTRL-016
-       SW-CTRL-017 SW-CTRL-018 SW-CTRL-019 SW-CTRL-021
+       SW-CTRL-017 SW-CTRL-018 SW-CTRL-019 SW-CTRL-021 SW-CTRL-033
   LABELS control unit realtime
   TIMEOUT 120)
 

@@ -120,11 +120,16 @@ BOOST_AUTO_TEST_CASE(centroidal_map_uses_contact_points_relative_to_the_com) {
   BOOST_TEST(std::abs((out.wrench_achieved - out.wrench_desired).norm() - out.wrench_residual) < 1e-9);
 }
 
-// τ_ff = −J_iᵀ f_i (eq. 9) is the negative gradient of the virtual work of the applied force f_i (W) at the lowerleg
-// point that touches the ground: V(q) = f_iᵀ p_W(q), with that point fixed in the lowerleg frame. Checked against
-// central differences of V computed from the model's body poses only.
+// τ_ff = g_leg − J_iᵀ f_i (eq. 9 plus the leg's own gravity, config stance_leg_gravity) is the gradient of
+// V(q) = U_leg(q) − f_iᵀ p_W(q): U_leg the potential energy of the leg's three links (m_k 9.81 z_k of their CoMs in W),
+// p_W the lowerleg point that touches the ground, fixed in the lowerleg frame, f_i the applied force (W). With
+// stance_leg_gravity off, U_leg drops out (eq. 9 as printed). Checked against central differences of V computed
+// from the model's body poses and link inertias only.
 BOOST_AUTO_TEST_CASE(torque_map_matches_finite_differences_of_virtual_work) {
-  WholeBodyController wbc;
+ for (const bool leg_gravity : {true, false}) {
+  ControllerConfig cfg;
+  cfg.stance_leg_gravity = leg_gravity;
+  WholeBodyController wbc(cfg);
   const HyqModel& m = wbc.model();
   std::mt19937 rng(3);
   for (int trial = 0; trial < 10; ++trial) {
@@ -149,7 +154,13 @@ BOOST_AUTO_TEST_CASE(torque_map_matches_finite_differences_of_virtual_work) {
         std::array<Vec3, 13> pq;
         m.body_poses(q, Rq, pq);
         const Vec3 pt = pq[static_cast<std::size_t>(body)] + Rq[static_cast<std::size_t>(body)] * local;
-        return f.dot(in.base_pos_W + in.R_WB * pt);
+        double U = 0.0;
+        for (int k = 0; k < 3 && leg_gravity; ++k) {
+          const std::size_t b = static_cast<std::size_t>(steepwalk::model::body_index(l, k));
+          const auto& I = m.bodies()[b].inertia;
+          U += I.mass * 9.81 * (in.base_pos_W + in.R_WB * (pq[b] + Rq[b] * I.com)).z();
+        }
+        return f.dot(in.base_pos_W + in.R_WB * pt) - U;
       };
       for (int j = 0; j < 3; ++j) {
         const double h = 1e-6;
@@ -158,10 +169,12 @@ BOOST_AUTO_TEST_CASE(torque_map_matches_finite_differences_of_virtual_work) {
         qm[3 * leg + j] -= h;
         const double dV = (V(qp) - V(qm)) / (2 * h);
         BOOST_TEST(std::abs(out.tau_ff[3 * leg + j] - (-dV)) < 1e-6 * (1.0 + std::abs(dV)),
-                   "leg " << leg << " joint " << j << ": tau_ff " << out.tau_ff[3 * leg + j] << " vs " << -dV);
+                   "leg " << leg << " joint " << j << ": tau_ff " << out.tau_ff[3 * leg + j] << " vs " << -dV
+                          << " (leg gravity " << leg_gravity << ")");
       }
     }
   }
+ }
 }
 
 // Sec. 3.1: the stance references place a world-fixed foot where it is, for any desired base pose; their rates are

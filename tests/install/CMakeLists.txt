@@ -10,5 +10,5 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
                    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                    "-DGENERATOR=${CMAKE_GENERATOR}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake)
-  steepwalk_test_properties(install_consumer REQS SW-BUILD-001 SW-BUILD-002 LABELS install TIMEOUT 300)
+  steepwalk_test_properties(install_consumer REQS SW-BUILD-001 SW-BUILD-002 SW-ABI-001 SW-ABI-002 LABELS install TIMEOUT 300)
 endif()

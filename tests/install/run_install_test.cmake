@@ -42,6 +42,8 @@ function(build_and_run_consumer prefix_dir build_dir)
   run_checked(${CMAKE_COMMAND} --build "${build_dir}")
   run_checked("${build_dir}/steepwalk_consumer")
   message(STATUS "consumer against ${prefix_dir}: ${last_output}")
+  run_checked("${build_dir}/steepwalk_c_consumer")
+  message(STATUS "C consumer against ${prefix_dir}: ${last_output}")
 endfunction()
 
 build_and_run_consumer("${prefix}" "${WORK_DIR}/consumer-build")

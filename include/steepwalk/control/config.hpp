@@ -55,7 +55,7 @@ struct ControllerConfig {
   FrictionPyramid friction_pyramid = FrictionPyramid::kCircumscribed;
   double f_min_N = 0.0;                   ///< default lower bound on each normal force, N (≥ 0)
   double f_max_mass_multiple = 10.0;      ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
-  bool torque_limit_constraints = false;  ///< add |J_iᵀ f_i| ≤ τ_max(q) as hard QP rows (paper: off)
+  bool torque_limit_constraints = false;  ///< add |τ_ff,i| ≤ τ_max(q) as hard QP rows (paper: off)
   double qp_kkt_tolerance = 1e-9;         ///< certificate tolerance of the QP (qp::Settings::kkt_tolerance)
   int qp_max_iterations = 0;              ///< active-set iteration cap per solve, 0 = the solver's automatic cap
 
@@ -64,6 +64,11 @@ struct ControllerConfig {
   std::optional<Mat3> inertia_B;     ///< I_G in B axes, kg m²; empty: model.composite_inertia(default pose)
 
   // ---- joint torques, eq. 9–10 ----
+  /// Stance legs: τ_ff = g_leg(q) − J_iᵀ f_i, the joint rows of the floating-base static equilibrium
+  /// Sᵀτ = g − J_cᵀ f, instead of eq. 9 as printed (−J_iᵀ f_i, which treats the legs as massless although f carries
+  /// the whole robot's weight: HyQ's legs weigh 63 N, so the printed law misses them by ≈ 5 % of the weight and
+  /// the PD must make it up). false: eq. 9 as printed (not in the paper as an option).
+  bool stance_leg_gravity = true;
   Vec3 kp_stance{150.0, 150.0, 150.0};  ///< stance joint PD stiffness [HAA, HFE, KFE], N m/rad (≥ 0; not in paper)
   Vec3 kd_stance{6.0, 6.0, 6.0};        ///< stance joint PD damping, N m s/rad (≥ 0; not in the paper)
   double k_swing = 300.0;               ///< K_sw, swing joint stiffness, N m/rad (> 0, Table 1)

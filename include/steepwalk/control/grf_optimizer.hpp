@@ -49,6 +49,9 @@ struct GrfContact {
   double f_max_N = 1e3;                   ///< upper bound on nᵀf, N
   Mat3 jacobian_W = Mat3::Identity();     ///< R_WB ∂p_contact/∂q_leg (3×3, m/rad): τ_leg = −Jᵀ f (eq. 9)
   Vec3 tau_max_Nm = Vec3::Constant(1e9);  ///< joint torque bound for the optional torque rows, N m (> 0)
+  /// Torques the leg needs at zero foot force (its own gravity torques when the controller compensates them):
+  /// the torque rows bound τ_leg = τ_offset − Jᵀ f, N m.
+  Vec3 tau_offset_Nm = Vec3::Zero();
 };
 
 /// One QP instance: the contacts, the desired wrench b (eq. 5: [force (N); moment about the CoM (N m)], W) and

@@ -146,6 +146,10 @@ struct Body {
 };
 
 /// Immutable, validated HyQ model. Cheap to copy; holds no heap memory.
+///
+/// Threads: the query functions memoise the last leg kinematics of each leg (a 1 kHz tick asks for the same q many
+/// times: contact points, Jacobians, gravity torques), so one instance must not be queried from two threads at
+/// once; copy it per thread (every steepwalk component owns its copy).
 class HyqModel {
  public:
   /// Outcome of inverse_kinematics().
@@ -258,6 +262,14 @@ class HyqModel {
   std::array<Body, kNumBodies> bodies_{};
   std::array<IkGeometry, kNumLegs> ik_{};
   double total_mass_ = 0.0;
+
+  // Memo of leg_frames(): the last q_leg of each leg (compared bit for bit) and its frames.
+  struct LegFramesMemo {
+    bool valid = false;
+    Vec3 q_leg = Vec3::Zero();
+    LegFrames frames{};
+  };
+  mutable std::array<LegFramesMemo, kNumLegs> memo_{};
 };
 
 /// Rotation matrix of URDF rpy angles: Rz(yaw) Ry(pitch) Rx(roll).

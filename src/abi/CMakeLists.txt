@@ -1,0 +1,19 @@
+# steepwalk::steepwalk — the C ABI (include/steepwalk/steepwalk.h): a shared library with SONAME libsteepwalk.so.1
+# that composes the tick (safety, estimation, motion generation, whole-body control) and exports only sw_*: the
+# version script exports.map makes every other symbol (our C++, the static modules linked in) local.
+find_package(yaml-cpp REQUIRED)
+add_library(steepwalk SHARED steepwalk_abi.cpp controller.cpp abi_config.cpp)
+add_library(steepwalk::steepwalk ALIAS steepwalk)
+set_target_properties(steepwalk PROPERTIES
+  EXPORT_NAME steepwalk OUTPUT_NAME steepwalk
+  VERSION ${PROJECT_VERSION} SOVERSION 1
+  VISIBILITY_INLINES_HIDDEN ON
+  LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
+target_include_directories(steepwalk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:include>)
+target_link_libraries(steepwalk PRIVATE steepwalk::gait steepwalk::control steepwalk::estimation steepwalk::safety
+                                        steepwalk::model steepwalk::qp yaml-cpp)
+target_link_options(steepwalk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map"
+                                      "LINKER:--no-undefined")
+steepwalk_warnings(steepwalk)
+set_property(GLOBAL APPEND PROPERTY STEEPWALK_EXPORTED_TARGETS steepwalk)

@@ -1,0 +1,538 @@
+// The static-walk state machine of Fig. 4 (static_walk.hpp; readings of the paper in docs/gait.md).
+#include <steepwalk/gait/static_walk.hpp>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace steepwalk::gait {
+namespace {
+
+using model::Leg;
+
+[[noreturn]] void fail(const char* key, double value, const char* allowed) {
+  std::ostringstream s;
+  s << "GaitConfig: " << key << " = " << value << " is out of range; allowed: " << allowed;
+  throw std::invalid_argument(s.str());
+}
+
+void check_positive(const char* key, double v) {
+  if (!(v > 0.0) || !std::isfinite(v)) fail(key, v, "> 0 (finite)");
+}
+
+void check_fraction(const char* key, double v, double lo, double hi, const char* allowed) {
+  if (!(v > lo && v < hi)) fail(key, v, allowed);
+}
+
+Vec3 unit_or_z(const Vec3& n) noexcept {
+  const double len = n.norm();
+  return (len > 1e-9 && std::isfinite(len)) ? Vec3(n / len) : Vec3(Vec3::UnitZ());
+}
+
+Vec3 leg_vec(const model::JointVector& v, int leg) noexcept { return v.segment<3>(3 * leg); }
+
+}  // namespace
+
+const char* phase_name(Phase p) noexcept {
+  switch (p) {
+    case Phase::kStand:
+      return "stand";
+    case Phase::kMoveCom:
+      return "move-com";
+    case Phase::kUnload:
+      return "unload";
+    case Phase::kSwing:
+      return "swing";
+    case Phase::kLoad:
+      return "load";
+  }
+  return "?";
+}
+
+void GaitConfig::validate() const {
+  check_positive("touchdown_force_N", touchdown_force_N);
+  check_positive("search_speed_m_s", search_speed_m_s);
+  check_positive("search_limit_m", search_limit_m);
+  if (!(sigma_min_stop_m >= 0.0) || !std::isfinite(sigma_min_stop_m))
+    fail("sigma_min_stop_m", sigma_min_stop_m, ">= 0");
+  check_positive("liftoff_clearance_m", liftoff_clearance_m);
+  check_positive("approach_height_m", approach_height_m);
+  check_fraction("apex_fraction", apex_fraction, 0.0, 1.0, "0 < apex_fraction < 1");
+  check_fraction("liftoff_fraction", liftoff_fraction, 0.0, apex_fraction, "0 < liftoff_fraction < apex_fraction");
+  check_fraction("approach_fraction", approach_fraction, apex_fraction, 1.0, "apex_fraction < approach_fraction < 1");
+  check_positive("region_area_tolerance_m2", region_area_tolerance_m2);
+  if (region_max_vertices < 3 || region_max_vertices > kMaxRegionVertices)
+    fail("region_max_vertices", region_max_vertices, "3 ... 32");
+  if (!(region_margin_m >= 0.0) || !std::isfinite(region_margin_m)) fail("region_margin_m", region_margin_m, ">= 0");
+  check_positive("target_check_residual", target_check_residual);
+  check_fraction("target_move_fraction", target_move_fraction, 0.0, 1.0 + 1e-12, "0 < target_move_fraction <= 1");
+  if (target_max_moves < 0 || target_max_moves > 1000) fail("target_max_moves", target_max_moves, "0 ... 1000");
+}
+
+namespace {
+// The 3-foot check needs feasibility, not the controller's trade-off: a force-norm regulariser with a tiny weight
+// makes the least-squares residual ≈ 0 whenever the wrench can be produced.
+control::ControllerConfig check_config(const control::ControllerConfig& cc, const GaitConfig& gc) {
+  cc.validate();
+  gc.validate();
+  control::ControllerConfig c = cc;
+  c.regularization = control::Regularization::kForceNorm;
+  c.alpha = 1e-6;
+  c.torque_limit_constraints = false;
+  return c;
+}
+}  // namespace
+
+StaticWalk::StaticWalk(const control::ControllerConfig& cc, const GaitConfig& gc, const model::HyqModel& m)
+    : cc_(cc), gc_(gc), model_(m), check_qp_(check_config(cc, gc)) {
+  mass_ = model_.total_mass();
+  f_max_default_ = cc_.f_max_mass_multiple * mass_;
+}
+
+Vec3 StaticWalk::contact_point_W(const GaitInput& in, int leg) const noexcept {
+  const std::size_t u = static_cast<std::size_t>(leg);
+  return in.foot_pos_W[u] - model_.foot_radius() * unit_or_z(in.normal_W[u]);
+}
+
+void StaticWalk::reset(const GaitInput& in) noexcept {
+  if (!input_usable(in)) {
+    ++counters_.invalid_inputs;  // an unusable estimate cannot say where to stand
+    return;
+  }
+  initialized_ = true;
+  phase_ = Phase::kStand;
+  leg_ = -1;
+  sequence_index_ = 0;
+  walking_ = false;
+  halt_ = false;
+  no_ground_ = false;
+  leg_held_ = false;
+  searching_ = false;
+  swing_done_ = false;
+  distance_target_ = 0.0;
+  travelled_ = 0.0;
+  walk_origin_W_ = in.com_W;
+  last_com_W_ = in.com_W;
+  // Base held horizontal at the current yaw (Sec. 4.2.1); the walking direction is that yaw's +x.
+  const double yaw =
+      (std::abs(in.R_WB(0, 0)) + std::abs(in.R_WB(1, 0)) > 1e-9) ? std::atan2(in.R_WB(1, 0), in.R_WB(0, 0)) : 0.0;
+  heading_W_ = Vec3(std::cos(yaw), std::sin(yaw), 0.0);
+  R_des_ = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  phase_start_s_ = in.time_s;
+  last_time_s_ = in.time_s;
+  com_spline_.set_constant(in.com_W);
+  com_spline_start_s_ = in.time_s;
+  com_target_W_ = in.com_W;
+  region_ = SupportRegion{};
+  stance_ = {true, true, true, true};
+  f_min_.fill(cc_.f_min_N);
+  f_max_.fill(f_max_default_);
+  q_swing_ref_ = in.q;
+  qd_swing_ref_.setZero();
+  swing_ref_W_ = in.foot_pos_W[0];
+  swing_start_W_ = swing_ref_W_;
+  swing_target_W_ = swing_ref_W_;
+  counters_ = GaitCounters{};
+}
+
+bool StaticWalk::walk(double distance_m) noexcept {
+  if (!std::isfinite(distance_m) || distance_m < 0.0 || halt_ || no_ground_) return false;
+  if (!walking_) {
+    walking_ = true;
+    distance_target_ = distance_m;
+    travelled_ = 0.0;
+    walk_origin_W_ = last_com_W_;
+  } else {
+    distance_target_ += distance_m;
+  }
+  return true;
+}
+
+void StaticWalk::halt() noexcept { halt_ = true; }
+
+bool StaticWalk::forces_exist(const GaitInput& in, Leg swing_leg, const Vec3& com_W) noexcept {
+  int c = 0;
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    if (leg == static_cast<int>(swing_leg)) continue;
+    control::GrfContact& k = check_scene_.contacts[static_cast<std::size_t>(c++)];
+    k.p_com_W = contact_point_W(in, leg) - com_W;
+    k.normal_W = unit_or_z(in.normal_W[static_cast<std::size_t>(leg)]);
+    k.mu = in.mu;
+    k.f_min_N = cc_.f_min_N;
+    k.f_max_N = f_max_default_;
+  }
+  check_scene_.num_contacts = c;
+  check_scene_.walk_direction_W = heading_W_;
+  check_scene_.b.setZero();
+  check_scene_.b[2] = mass_ * model::kStandardGravity;  // static: b = m(ẍ^d − g) with ẍ^d = 0, no moment
+  const control::GrfResult& r = check_qp_.solve(check_scene_, false);
+  ++counters_.target_checks;
+  return r.certified && r.wrench_residual <= gc_.target_check_residual * mass_ * model::kStandardGravity;
+}
+
+Vec3 StaticWalk::plan_com_target(const GaitInput& in, Leg swing_leg) noexcept {
+  std::array<RegionContact, 3> contacts{};
+  Vec2 feet_mean = Vec2::Zero();
+  int c = 0;
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
+    if (leg == static_cast<int>(swing_leg)) continue;
+    RegionContact& k = contacts[static_cast<std::size_t>(c++)];
+    k.p_W = contact_point_W(in, leg);
+    k.normal_W = unit_or_z(in.normal_W[static_cast<std::size_t>(leg)]);
+    k.mu = in.mu;
+    k.f_min_N = cc_.f_min_N;
+    k.f_max_N = f_max_default_;
+    feet_mean += k.p_W.head<2>() / 3.0;
+  }
+  RegionSettings rs;
+  rs.pyramid = cc_.friction_pyramid;
+  rs.walk_direction_W = heading_W_;
+  rs.area_tolerance_m2 = gc_.region_area_tolerance_m2;
+  rs.max_vertices = gc_.region_max_vertices;
+  const double z = com_spline_.position(in.time_s - com_spline_start_s_).z();
+
+  Vec2 target = feet_mean;
+  Vec2 centre = feet_mean;
+  if (!compute_support_region(contacts, mass_, rs, region_) || region_.num_vertices < 3) {
+    ++counters_.region_failures;
+  } else {
+    // Fig. 10 / Sec. 3.1: d from the midpoint of the largest edge of the support triangle P_xy T (the three
+    // contact points projected on the horizontal plane), along that edge's inward normal (docs/gait.md).
+    int best = 0;
+    double best_len = -1.0;
+    for (int i = 0; i < 3; ++i) {
+      const double len =
+          (contacts[static_cast<std::size_t>((i + 1) % 3)].p_W - contacts[static_cast<std::size_t>(i)].p_W)
+              .head<2>()
+              .norm();
+      if (len > best_len) {
+        best_len = len;
+        best = i;
+      }
+    }
+    const Vec2 a = contacts[static_cast<std::size_t>(best)].p_W.head<2>();
+    const Vec2 b = contacts[static_cast<std::size_t>((best + 1) % 3)].p_W.head<2>();
+    const Vec2 opposite = contacts[static_cast<std::size_t>((best + 2) % 3)].p_W.head<2>();
+    const Vec2 e = (b - a) / std::max(best_len, 1e-12);
+    Vec2 inward(-e.y(), e.x());
+    if (inward.dot(opposite - a) < 0.0) inward = -inward;
+    target = 0.5 * (a + b) + cc_.stability_margin_m * inward;
+    centre = region_.centroid();
+    // A narrow region: walk the target towards the centroid until it is region_margin_m inside (or at it).
+    for (int k = 0; k < 40 && region_.inside_margin(target) < gc_.region_margin_m; ++k)
+      target += 0.25 * (centre - target);
+  }
+  // Before unloading: the 3-foot GRF QP must hold the weight at the target; otherwise move it (and count it).
+  for (int k = 0; k <= gc_.target_max_moves; ++k) {
+    if (forces_exist(in, swing_leg, Vec3(target.x(), target.y(), z))) break;
+    if (k == gc_.target_max_moves) break;
+    ++counters_.target_moves;
+    target += gc_.target_move_fraction * (centre - target);
+  }
+  return Vec3(target.x(), target.y(), z);
+}
+
+void StaticWalk::start_step(const GaitInput& in) noexcept {
+  leg_ = static_cast<int>(cc_.gait_sequence[static_cast<std::size_t>(sequence_index_)]);
+  const double t = in.time_s;
+  Vec3 p, v, a;
+  com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
+  com_target_W_ = plan_com_target(in, static_cast<Leg>(leg_));
+  com_target_W_.z() = p.z();
+  // Sec. 3.1: minimum-jerk spline from the current desired CoM (continuous reference) to the target.
+  com_spline_.set(p, v, a, com_target_W_, Vec3::Zero(), Vec3::Zero(), cc_.t_move_com_s);
+  com_spline_start_s_ = t;
+  phase_ = Phase::kMoveCom;
+  phase_start_s_ = t;
+}
+
+void StaticWalk::start_unload(const GaitInput& in) noexcept {
+  const std::size_t u = static_cast<std::size_t>(leg_);
+  f_start_N_ = std::clamp(in.normal_force_N[u], 0.0, f_max_default_);
+  if (!std::isfinite(f_start_N_)) f_start_N_ = f_max_default_;
+  f_max_[u] = f_start_N_;
+  phase_ = Phase::kUnload;
+  phase_start_s_ = in.time_s;
+}
+
+void StaticWalk::evaluate_swing(const GaitInput& /*in*/, double t, Vec3& p_W, Vec3& v_W) const noexcept {
+  if (t >= swing_knot_s_[4]) {
+    p_W = swing_target_W_;
+    v_W = -gc_.search_speed_m_s * swing_normal_W_;
+    return;
+  }
+  int k = 0;
+  while (k < 3 && t >= swing_knot_s_[static_cast<std::size_t>(k + 1)]) ++k;
+  Vec3 a;
+  swing_seg_[static_cast<std::size_t>(k)].evaluate(t - swing_knot_s_[static_cast<std::size_t>(k)], p_W, v_W, a);
+}
+
+bool StaticWalk::swing_joint_reference(const GaitInput& in, const Vec3& p_W, const Vec3& v_W) noexcept {
+  const Leg l = static_cast<Leg>(leg_);
+  const Vec3 p_B = in.R_WB.transpose() * (p_W - in.base_pos_W);
+  Vec3 q_leg = leg_vec(in.q, leg_);
+  if (model_.inverse_kinematics(l, p_B, q_leg) != model::HyqModel::IkStatus::kOk) {
+    ++counters_.ik_failures;
+    qd_swing_ref_.segment<3>(3 * leg_).setZero();
+    return false;
+  }
+  // The base is held still while a leg swings, so ṗ_B = Rᵀ ṗ_W (docs/gait.md).
+  const Mat3 J = model_.foot_jacobian(l, q_leg);
+  Vec3 qd_leg = Vec3::Zero();
+  if (std::abs(J.determinant()) > 1e-6) qd_leg = J.partialPivLu().solve(in.R_WB.transpose() * v_W);
+  q_swing_ref_.segment<3>(3 * leg_) = q_leg;
+  qd_swing_ref_.segment<3>(3 * leg_) = qd_leg;
+  return true;
+}
+
+void StaticWalk::start_swing(const GaitInput& in) noexcept {
+  const std::size_t u = static_cast<std::size_t>(leg_);
+  stance_[u] = false;
+  f_min_[u] = 0.0;
+  f_max_[u] = 0.0;
+  const Vec3 n = unit_or_z(in.normal_W[u]);
+  swing_normal_W_ = n;
+  // Sec. 3.3: stepL = stepLoff forward of the hip, on the surface: the walking direction projected on the plane
+  // of n fixes "forward"; the lateral and normal coordinates stay those of the lift-off point.
+  Vec3 fwd = heading_W_ - heading_W_.dot(n) * n;
+  fwd = fwd.norm() > 1e-6 ? Vec3(fwd.normalized()) : Vec3(n.unitOrthogonal());
+  const Vec3 p0 = in.foot_pos_W[u];
+  const Vec3 hip_W = in.base_pos_W + in.R_WB * model_.hip_position(static_cast<Leg>(leg_));
+  const Vec3 p1 = p0 + ((hip_W - p0).dot(fwd) + cc_.step_length_offset_m) * fwd;
+  swing_start_W_ = p0;
+  swing_target_W_ = p1;
+  swing_ref_W_ = p0;
+
+  // Knots: lift-off (clearance right above p0), via point (stepH, halfway), pre-touchdown (above p1), touchdown.
+  const double T = cc_.t_swing_s;
+  swing_knot_s_ = {0.0, gc_.liftoff_fraction * T, gc_.apex_fraction * T, gc_.approach_fraction * T, T};
+  const std::array<Vec3, 5> K{p0, p0 + gc_.liftoff_clearance_m * n, 0.5 * (p0 + p1) + cc_.step_height_m * n,
+                              p1 + gc_.approach_height_m * n, p1};
+  std::array<Vec3, 5> V{};
+  V[0].setZero();
+  V[4] = -gc_.search_speed_m_s * n;  // arrive moving as the search would go on, so the search starts smoothly
+  for (std::size_t k = 1; k < 4; ++k) V[k] = (K[k + 1] - K[k - 1]) / (swing_knot_s_[k + 1] - swing_knot_s_[k - 1]);
+  for (std::size_t k = 0; k < 4; ++k)
+    swing_seg_[k].set(K[k], V[k], Vec3::Zero(), K[k + 1], V[k + 1], Vec3::Zero(),
+                      swing_knot_s_[k + 1] - swing_knot_s_[k]);
+  searching_ = false;
+  (void)swing_joint_reference(in, p0, Vec3::Zero());
+  phase_ = Phase::kSwing;
+  phase_start_s_ = in.time_s;
+}
+
+void StaticWalk::start_load(const GaitInput& in, double f_max_start) noexcept {
+  const std::size_t u = static_cast<std::size_t>(leg_);
+  stance_[u] = true;
+  f_start_N_ = std::clamp(f_max_start, 0.0, f_max_default_);
+  f_max_[u] = f_start_N_;
+  // A halted unload reloads from its current bound with f_min at 0; a touchdown pins f_min to the start value only
+  // with load_from_touchdown_force (docs/gait.md).
+  f_pin_N_ = swing_done_ ? f_start_N_ : 0.0;
+  f_min_[u] = f_pin_N_;
+  load_duration_s_ = cc_.t_load_s;
+  qd_swing_ref_.segment<3>(3 * leg_).setZero();
+  const double t = in.time_s;
+  if (gc_.height_correction) {
+    // Eq. 12 (Sec. 3.4) moved to the CoM: the controller owns the stance references, so instead of lengthening
+    // the loading leg we spline the desired CoM height to h_d above the mean foot-centre height (docs/gait.md).
+    double z_feet = 0.0;
+    for (const Vec3& p : in.foot_pos_W) z_feet += p.z() / model::kNumLegs;
+    Vec3 p, v, a;
+    com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
+    const Vec3 target(p.x(), p.y(), z_feet + cc_.height_m);
+    com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), load_duration_s_);
+    com_spline_start_s_ = t;
+  }
+  phase_ = Phase::kLoad;
+  phase_start_s_ = t;
+}
+
+void StaticWalk::enter_stand(const GaitInput& in) noexcept {
+  const double t = in.time_s;
+  Vec3 p, v, a;
+  com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
+  Vec3 target = p;
+  const bool all_stance = stance_[0] && stance_[1] && stance_[2] && stance_[3];
+  if (gc_.stand_recenter && all_stance) {
+    Vec2 mean = Vec2::Zero();
+    for (int leg = 0; leg < model::kNumLegs; ++leg) mean += contact_point_W(in, leg).head<2>() / model::kNumLegs;
+    target.head<2>() = mean;
+  }
+  // From the current desired state (it may be moving, e.g. a halted move-CoM) to rest at the target.
+  com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), cc_.t_move_com_s);
+  com_spline_start_s_ = t;
+  com_target_W_ = target;
+  phase_ = Phase::kStand;
+  phase_start_s_ = t;
+  if (!leg_held_) leg_ = -1;
+}
+
+bool StaticWalk::input_usable(const GaitInput& in) noexcept {
+  if (!std::isfinite(in.time_s) || !in.base_pos_W.allFinite() || !in.R_WB.allFinite() || !in.com_W.allFinite() ||
+      !in.q.allFinite() || !std::isfinite(in.mu) || !(in.mu > 0.0))
+    return false;
+  for (const Vec3& p : in.foot_pos_W)
+    if (!p.allFinite()) return false;
+  for (const Vec3& n : in.normal_W)
+    if (!n.allFinite()) return false;
+  return true;
+}
+
+void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexcept {
+  if (!input_usable(in)) {
+    // Nothing advances on an unusable estimate: the last outputs are repeated (at the last good time), so the
+    // controller keeps its references; the safety monitor judges the estimate itself.
+    ++counters_.invalid_inputs;
+    if (initialized_) write_output(last_time_s_, ctrl);
+    return;
+  }
+  if (!initialized_) reset(in);
+  last_com_W_ = in.com_W;
+  if (walking_) travelled_ = (in.com_W - walk_origin_W_).dot(heading_W_);
+  const double t = in.time_s;
+  const double tau = t - phase_start_s_;
+  const std::size_t u = static_cast<std::size_t>(std::max(leg_, 0));
+
+  switch (phase_) {
+    case Phase::kStand:
+      if (walking_ && (halt_ || no_ground_ || leg_held_)) walking_ = false;
+      if (walking_) {
+        if (travelled_ >= distance_target_)
+          walking_ = false;
+        else
+          start_step(in);
+      }
+      break;
+    case Phase::kMoveCom:
+      if (halt_) {
+        enter_stand(in);
+      } else if (tau >= cc_.t_move_com_s) {
+        start_unload(in);
+      }
+      break;
+    case Phase::kUnload: {
+      // Sec. 3.2: f_max spline from the current normal force to 0; f_min follows to 0.
+      const double s = min_jerk(tau / cc_.t_load_s);
+      f_max_[u] = std::max(0.0, f_start_N_ * (1.0 - s));
+      f_min_[u] = std::max(0.0, std::min(cc_.f_min_N, f_max_[u]) * (1.0 - s));
+      if (halt_) {
+        start_load(in, f_max_[u]);  // reload from where the bound is; the leg never lifts
+        swing_done_ = false;
+      } else if (tau >= cc_.t_load_s) {
+        start_swing(in);
+        swing_done_ = true;
+      }
+      break;
+    }
+    case Phase::kSwing: {
+      if (leg_held_) break;
+      const double n_force = in.normal_force_N[u];
+      const bool touch = std::isfinite(n_force) && n_force > gc_.touchdown_force_N;
+      const double T = cc_.t_swing_s;
+      if (!searching_) {
+        // Sec. 3.3: during the downward motion a contact ends the swing early.
+        if (touch && tau >= gc_.apex_fraction * T) {
+          if (tau < T) ++counters_.early_touchdowns;
+          swing_ref_W_ = in.foot_pos_W[u];
+          start_load(in, gc_.load_from_touchdown_force ? n_force : 0.0);
+          break;
+        }
+        if (tau >= T) {
+          searching_ = true;
+          ++counters_.searches;
+        } else {
+          Vec3 p, v;
+          evaluate_swing(in, tau, p, v);
+          swing_ref_W_ = p;
+          (void)swing_joint_reference(in, p, v);
+          break;
+        }
+      }
+      // Searching motion: along −n at constant speed until contact, the search limit, the workspace limit or
+      // σ_min(J_foot) < sigma_min_stop_m.
+      if (touch) {
+        swing_ref_W_ = in.foot_pos_W[u];
+        start_load(in, gc_.load_from_touchdown_force ? n_force : 0.0);
+        break;
+      }
+      const double depth = gc_.search_speed_m_s * (tau - T);
+      const Vec3 p = swing_target_W_ - depth * swing_normal_W_;
+      const Vec3 v = -gc_.search_speed_m_s * swing_normal_W_;
+      bool stop = depth > gc_.search_limit_m;
+      if (!stop) {
+        const model::JointVector q_prev = q_swing_ref_;
+        stop = !swing_joint_reference(in, p, v) ||
+               model_.jacobian_sigma_min(static_cast<Leg>(leg_), leg_vec(q_swing_ref_, leg_)) < gc_.sigma_min_stop_m;
+        if (stop)
+          q_swing_ref_ = q_prev;  // hold the last good reference
+        else
+          swing_ref_W_ = p;
+      }
+      if (stop) {
+        // No ground: a defined event (the safety monitor decides), not a fall. The leg stays where it is, the
+        // three stance legs hold the robot (its CoM is inside their support region), the walk ends.
+        no_ground_ = true;
+        leg_held_ = true;
+        walking_ = false;
+        ++counters_.no_ground_events;
+        qd_swing_ref_.segment<3>(3 * leg_).setZero();
+        enter_stand(in);
+      }
+      break;
+    }
+    case Phase::kLoad: {
+      const double s = min_jerk(tau / load_duration_s_);
+      f_max_[u] = f_start_N_ + (f_max_default_ - f_start_N_) * s;
+      f_min_[u] = std::max(0.0, f_pin_N_ + (cc_.f_min_N - f_pin_N_) * s);  // ≥ 0 despite rounding
+      if (tau >= load_duration_s_) {
+        f_max_[u] = f_max_default_;
+        f_min_[u] = cc_.f_min_N;
+        if (swing_done_) {
+          ++counters_.steps;
+          sequence_index_ = (sequence_index_ + 1) % model::kNumLegs;
+        }
+        swing_done_ = false;
+        leg_ = -1;
+        if (walking_ && !halt_ && travelled_ < distance_target_) {
+          start_step(in);
+        } else {
+          walking_ = false;
+          enter_stand(in);
+        }
+      }
+      break;
+    }
+  }
+  last_time_s_ = t;
+  write_output(t, ctrl);
+}
+
+void StaticWalk::write_output(double t, control::ControlInput& ctrl) noexcept {
+  ctrl.stance = stance_;
+  ctrl.f_min_N = f_min_;
+  ctrl.f_max_N = f_max_;
+  ctrl.walk_direction_W = heading_W_;
+  Vec3 p, v, a;
+  com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
+  ctrl.desired.com_W = p;
+  ctrl.desired.com_vel_W = v;
+  ctrl.desired.com_acc_W = a;
+  ctrl.desired.R_WB = R_des_;
+  ctrl.desired.omega_W.setZero();
+  ctrl.desired.omega_dot_W.setZero();
+  // Swing references matter only for legs out of stance (the others hold the angles of the last reset or swing,
+  // unused by the controller, finite for its input check).
+  ctrl.q_swing_ref = q_swing_ref_;
+  ctrl.qd_swing_ref.setZero();
+  for (int leg = 0; leg < model::kNumLegs; ++leg)
+    if (!stance_[static_cast<std::size_t>(leg)])
+      ctrl.qd_swing_ref.segment<3>(3 * leg) = qd_swing_ref_.segment<3>(3 * leg);
+}
+
+}  // namespace steepwalk::gait

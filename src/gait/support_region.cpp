@@ -1,0 +1,359 @@
+// Bretl & Lall's iterative projection of the static-equilibrium region (support_region.hpp).
+#include <steepwalk/gait/support_region.hpp>
+
+#include <steepwalk/control/grf_optimizer.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace steepwalk::gait {
+namespace {
+
+constexpr int kGenerators = 4;                  // edges of one friction pyramid
+constexpr int kLambda = 3 * kGenerators;        // 12
+constexpr int kStructural = kLambda + 3 + 3;    // λ, f_max slacks, f_min slacks
+constexpr int kRows = 4 + 3 + 3;                // force (3), vertical moment (1), f_max (3), f_min (3)
+constexpr int kCols = kStructural + kRows + 1;  // + artificials + right-hand side
+constexpr int kRhs = kCols - 1;
+constexpr double kPivotTolerance = 1e-10;
+constexpr double kFeasibilityTolerance = 1e-9;  // phase-1 optimum (scaled units: forces / (m g))
+constexpr int kMaxPivots = 500;
+
+using Tableau = Eigen::Matrix<double, kRows + 1, kCols>;
+
+// Dense two-phase simplex on a tableau [A | I | b; r | z] with Bland's rule (no cycling). Minimises cᵀx.
+class Simplex {
+ public:
+  Simplex(const Eigen::Matrix<double, kRows, kStructural>& A, const Eigen::Matrix<double, kRows, 1>& b) noexcept {
+    T_.setZero();
+    for (int i = 0; i < kRows; ++i) {
+      const double s = b[i] < 0.0 ? -1.0 : 1.0;  // rows with b ≥ 0 so that the artificials start feasible
+      T_.row(i).head<kStructural>() = s * A.row(i);
+      T_(i, kStructural + i) = 1.0;
+      T_(i, kRhs) = s * b[i];
+      basis_[static_cast<std::size_t>(i)] = kStructural + i;
+    }
+  }
+
+  LpStatus solve(const Eigen::Matrix<double, kStructural, 1>& c) noexcept {
+    // Phase 1: minimise the sum of the artificials.
+    T_.row(kRows).setZero();
+    for (int i = 0; i < kRows; ++i) {
+      T_.row(kRows).head<kStructural>() -= T_.row(i).head<kStructural>();
+      T_(kRows, kRhs) -= T_(i, kRhs);
+    }
+    LpStatus st = iterate(kStructural + kRows);
+    if (st != LpStatus::kOptimal) return st;
+    if (-T_(kRows, kRhs) > kFeasibilityTolerance) return LpStatus::kInfeasible;
+    // Drive artificials (at zero) out of the basis; a row with no structural pivot is redundant and stays.
+    for (int i = 0; i < kRows; ++i) {
+      if (basis_[static_cast<std::size_t>(i)] < kStructural) continue;
+      for (int j = 0; j < kStructural; ++j) {
+        if (std::abs(T_(i, j)) > 1e-8) {
+          pivot(i, j);
+          break;
+        }
+      }
+    }
+    // Phase 2: reduced costs of the original objective; artificials may not re-enter.
+    T_.row(kRows).setZero();
+    T_.row(kRows).head<kStructural>() = c.transpose();
+    for (int i = 0; i < kRows; ++i) {
+      const int bj = basis_[static_cast<std::size_t>(i)];
+      const double cb = bj < kStructural ? c[bj] : 0.0;
+      if (cb != 0.0) T_.row(kRows) -= cb * T_.row(i);
+    }
+    return iterate(kStructural);
+  }
+
+  /// Value of structural variable j in the current basic solution.
+  void solution(Eigen::Matrix<double, kStructural, 1>& x) const noexcept {
+    x.setZero();
+    for (int i = 0; i < kRows; ++i) {
+      const int bj = basis_[static_cast<std::size_t>(i)];
+      if (bj < kStructural) x[bj] = T_(i, kRhs);
+    }
+  }
+
+ private:
+  LpStatus iterate(int entering_limit) noexcept {
+    for (int it = 0; it < kMaxPivots; ++it) {
+      int e = -1;
+      for (int j = 0; j < entering_limit; ++j) {
+        if (T_(kRows, j) < -kPivotTolerance) {
+          e = j;  // Bland: the first improving column
+          break;
+        }
+      }
+      if (e < 0) return LpStatus::kOptimal;
+      int leave = -1;
+      double best = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < kRows; ++i) {
+        const double a = T_(i, e);
+        if (a <= kPivotTolerance) continue;
+        const double ratio = T_(i, kRhs) / a;
+        const bool tie = leave >= 0 && std::abs(ratio - best) <= 1e-12;
+        if ((!tie && ratio < best) ||
+            (tie && basis_[static_cast<std::size_t>(i)] < basis_[static_cast<std::size_t>(leave)])) {
+          best = std::min(best, ratio);
+          leave = i;
+        }
+      }
+      if (leave < 0) return LpStatus::kUnbounded;
+      pivot(leave, e);
+    }
+    return LpStatus::kIterationLimit;
+  }
+
+  void pivot(int r, int c) noexcept {
+    T_.row(r) /= T_(r, c);
+    for (int i = 0; i <= kRows; ++i) {
+      if (i == r) continue;
+      const double f = T_(i, c);
+      if (f != 0.0) T_.row(i) -= f * T_.row(r);
+    }
+    basis_[static_cast<std::size_t>(r)] = c;
+  }
+
+  Tableau T_;
+  std::array<int, kRows> basis_{};
+};
+
+double cross2(const Vec2& a, const Vec2& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
+
+struct LpData {
+  Eigen::Matrix<double, kRows, kStructural> A;
+  Eigen::Matrix<double, kRows, 1> b;
+  Eigen::Matrix<double, 2, kLambda> C;  // c − p̄ = C λ (scaled forces)
+  std::array<std::array<Vec3, kGenerators>, 3> g;
+  Vec2 p_mean = Vec2::Zero();
+  double weight = 0.0;  // m·9.81
+};
+
+void build_lp(const std::array<RegionContact, 3>& contacts, double mass_kg, const RegionSettings& s,
+              LpData& lp) noexcept {
+  lp.weight = mass_kg * 9.81;
+  Vec3 mean = Vec3::Zero();
+  for (const RegionContact& k : contacts) mean += k.p_W / 3.0;
+  lp.p_mean = mean.head<2>();
+  lp.A.setZero();
+  lp.b.setZero();
+  lp.b[2] = 1.0;  // Σ f = m g ẑ, forces scaled by 1/(m g)
+  for (int i = 0; i < 3; ++i) {
+    const RegionContact& k = contacts[static_cast<std::size_t>(i)];
+    Vec3 t1, t2;
+    control::contact_tangents(k.normal_W, s.walk_direction_W, t1, t2);
+    const double mu = control::pyramid_mu(k.mu, s.pyramid);
+    const Vec3 r = k.p_W - mean;  // moments about the contacts' mean keep the numbers small
+    for (int j = 0; j < kGenerators; ++j) {
+      const double s1 = (j & 1) ? -1.0 : 1.0;
+      const double s2 = (j & 2) ? -1.0 : 1.0;
+      const Vec3 g = k.normal_W + mu * (s1 * t1 + s2 * t2);  // pyramid edge, nᵀg = 1
+      lp.g[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = g;
+      const int col = kGenerators * i + j;
+      const Vec3 m = r.cross(g);
+      lp.A.block<3, 1>(0, col) = g;
+      lp.A(3, col) = m.z();
+      lp.A(4 + i, col) = 1.0;
+      lp.A(7 + i, col) = 1.0;
+      // Σ r × f = (c − p̄) × (m g ẑ) = m g ((c − p̄)_y, −(c − p̄)_x, 0).
+      lp.C(0, col) = -m.y();
+      lp.C(1, col) = m.x();
+    }
+    lp.A(4 + i, kLambda + i) = 1.0;       // Σλ + s = f_max
+    lp.A(7 + i, kLambda + 3 + i) = -1.0;  // Σλ − s = f_min
+    lp.b[4 + i] = k.f_max_N / lp.weight;
+    lp.b[7 + i] = k.f_min_N / lp.weight;
+  }
+}
+
+LpStatus solve_lp(const LpData& lp, const Vec2& d, Vec2& c, std::array<Vec3, 3>& forces_W) noexcept {
+  Eigen::Matrix<double, kStructural, 1> cost = Eigen::Matrix<double, kStructural, 1>::Zero();
+  cost.head<kLambda>() = -(d.transpose() * lp.C).transpose();  // maximise dᵀc
+  Simplex simplex(lp.A, lp.b);
+  const LpStatus st = simplex.solve(cost);
+  if (st != LpStatus::kOptimal) return st;
+  Eigen::Matrix<double, kStructural, 1> x;
+  simplex.solution(x);
+  c = lp.p_mean + lp.C * x.head<kLambda>();
+  for (int i = 0; i < 3; ++i) {
+    Vec3 f = Vec3::Zero();
+    for (int j = 0; j < kGenerators; ++j)
+      f += x[kGenerators * i + j] * lp.g[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+    forces_W[static_cast<std::size_t>(i)] = lp.weight * f;
+  }
+  return LpStatus::kOptimal;
+}
+
+double polygon_area(const std::array<Vec2, kMaxRegionVertices>& v, int n) noexcept {
+  double a = 0.0;
+  for (int i = 0; i < n; ++i) a += cross2(v[static_cast<std::size_t>(i)], v[static_cast<std::size_t>((i + 1) % n)]);
+  return 0.5 * a;
+}
+
+}  // namespace
+
+double SupportRegion::inside_margin(const Vec2& p) const noexcept {
+  double margin = std::numeric_limits<double>::infinity();
+  int edges = 0;
+  for (int i = 0; i < num_vertices; ++i) {
+    const Vec2& a = vertex[static_cast<std::size_t>(i)];
+    const Vec2& b = vertex[static_cast<std::size_t>((i + 1) % num_vertices)];
+    const Vec2 e = b - a;
+    const double len = e.norm();
+    if (len < 1e-9) continue;
+    ++edges;
+    margin = std::min(margin, cross2(e, p - a) / len);  // CCW: interior on the left
+  }
+  return edges >= 3 ? margin : -std::numeric_limits<double>::infinity();
+}
+
+Vec2 SupportRegion::centroid() const noexcept {
+  Vec2 mean = Vec2::Zero();
+  if (num_vertices == 0) return mean;
+  for (int i = 0; i < num_vertices; ++i) mean += vertex[static_cast<std::size_t>(i)] / num_vertices;
+  double a = 0.0;
+  Vec2 c = Vec2::Zero();
+  for (int i = 0; i < num_vertices; ++i) {
+    const Vec2 p = vertex[static_cast<std::size_t>(i)] - mean;
+    const Vec2 q = vertex[static_cast<std::size_t>((i + 1) % num_vertices)] - mean;
+    const double w = cross2(p, q);
+    a += w;
+    c += w * (p + q);
+  }
+  if (std::abs(a) < 1e-12) return mean;
+  return mean + c / (3.0 * a);
+}
+
+LpStatus solve_region_lp(const std::array<RegionContact, 3>& contacts, double mass_kg, const RegionSettings& settings,
+                         const Vec2& d, Vec2& c, std::array<Vec3, 3>& forces_W) noexcept {
+  LpData lp;
+  build_lp(contacts, mass_kg, settings, lp);
+  return solve_lp(lp, d, c, forces_W);
+}
+
+bool compute_support_region(const std::array<RegionContact, 3>& contacts, double mass_kg,
+                            const RegionSettings& settings, SupportRegion& region) noexcept {
+  region = SupportRegion{};
+  LpData lp;
+  build_lp(contacts, mass_kg, settings, lp);
+  const int max_v = std::clamp(settings.max_vertices, 3, kMaxRegionVertices);
+
+  // Vertices in CCW order with the LP direction (unit) that found each; edge i joins vertex i and i + 1 and is
+  // "exact" once an LP along its normal found nothing beyond it.
+  std::array<Vec2, kMaxRegionVertices> dir{};
+  std::array<double, kMaxRegionVertices> support{};  // dirᵀ vertex: the supporting line's offset
+  std::array<bool, kMaxRegionVertices> exact{};
+  int n = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 3.0;
+    const Vec2 d(std::cos(a), std::sin(a));
+    Vec2 c;
+    std::array<Vec3, 3> f;
+    const LpStatus st = solve_lp(lp, d, c, f);
+    ++region.lp_solves;
+    region.last_lp_status = st;
+    if (st != LpStatus::kOptimal) return false;
+    region.vertex[static_cast<std::size_t>(n)] = c;
+    region.vertex_forces_W[static_cast<std::size_t>(n)] = f;
+    dir[static_cast<std::size_t>(n)] = d;
+    support[static_cast<std::size_t>(n)] = d.dot(c);
+    exact[static_cast<std::size_t>(n)] = false;
+    ++n;
+  }
+
+  const auto gap_of_edge = [&](int i) -> double {
+    const std::size_t a = static_cast<std::size_t>(i);
+    const std::size_t b = static_cast<std::size_t>((i + 1) % n);
+    const Vec2 e = region.vertex[b] - region.vertex[a];
+    if (exact[a] || e.norm() < 1e-7) return 0.0;
+    // Corner of the outer polygon: the supporting lines at a and b meet at X.
+    const double det = cross2(dir[a], dir[b]);
+    if (det < 1e-12) return std::numeric_limits<double>::infinity();  // ≥ 180° between them: unknown, refine
+    const Vec2 X((support[a] * dir[b].y() - support[b] * dir[a].y()) / det,
+                 (dir[a].x() * support[b] - dir[b].x() * support[a]) / det);
+    return std::max(0.0, 0.5 * cross2(X - region.vertex[a], e));  // X lies right of the CCW edge
+  };
+
+  while (n < max_v) {
+    double total_gap = 0.0;
+    double worst = -1.0;
+    int worst_edge = -1;
+    for (int i = 0; i < n; ++i) {
+      const double g = gap_of_edge(i);
+      total_gap += g;
+      if (g > worst) {
+        worst = g;
+        worst_edge = i;
+      }
+    }
+    if (total_gap <= settings.area_tolerance_m2 || worst <= 0.0) break;
+    const std::size_t a = static_cast<std::size_t>(worst_edge);
+    const std::size_t b = static_cast<std::size_t>((worst_edge + 1) % n);
+    const Vec2 e = region.vertex[b] - region.vertex[a];
+    const Vec2 d = Vec2(e.y(), -e.x()).normalized();  // outward normal of a CCW edge
+    Vec2 c;
+    std::array<Vec3, 3> f;
+    const LpStatus st = solve_lp(lp, d, c, f);
+    ++region.lp_solves;
+    region.last_lp_status = st;
+    if (st != LpStatus::kOptimal) break;
+    if (d.dot(c) <= d.dot(region.vertex[a]) + 1e-7) {
+      exact[a] = true;  // the edge lies on the boundary
+      continue;
+    }
+    // Insert the new vertex after a.
+    for (int i = n; i > worst_edge + 1; --i) {
+      const std::size_t u = static_cast<std::size_t>(i);
+      region.vertex[u] = region.vertex[u - 1];
+      region.vertex_forces_W[u] = region.vertex_forces_W[u - 1];
+      dir[u] = dir[u - 1];
+      support[u] = support[u - 1];
+      exact[u] = exact[u - 1];
+    }
+    const std::size_t k = static_cast<std::size_t>(worst_edge + 1);
+    region.vertex[k] = c;
+    region.vertex_forces_W[k] = f;
+    dir[k] = d;
+    support[k] = d.dot(c);
+    exact[k] = false;
+    exact[a] = false;
+    ++n;
+  }
+  double gap = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double g = gap_of_edge(i);
+    gap += std::isfinite(g) ? g : 0.0;
+  }
+  // Drop repeated and collinear vertices (an LP along an exact edge's normal may return a point inside the edge),
+  // so that every edge of the result is a true edge of the polygon.
+  for (int i = 0; n > 3 && i < n;) {
+    const Vec2& prev = region.vertex[static_cast<std::size_t>((i + n - 1) % n)];
+    const Vec2& cur = region.vertex[static_cast<std::size_t>(i)];
+    const Vec2& next = region.vertex[static_cast<std::size_t>((i + 1) % n)];
+    const Vec2 chord = next - prev;
+    const double len = chord.norm();
+    const bool redundant =
+        (cur - prev).norm() < 1e-7 || (len > 1e-9 && std::abs(cross2(chord, cur - prev)) / len < 1e-6);
+    if (!redundant) {
+      ++i;
+      continue;
+    }
+    for (int k = i; k + 1 < n; ++k) {
+      region.vertex[static_cast<std::size_t>(k)] = region.vertex[static_cast<std::size_t>(k + 1)];
+      region.vertex_forces_W[static_cast<std::size_t>(k)] = region.vertex_forces_W[static_cast<std::size_t>(k + 1)];
+    }
+    --n;
+  }
+  region.num_vertices = n;
+  region.valid = true;
+  region.inner_area_m2 = polygon_area(region.vertex, n);
+  region.outer_area_m2 = region.inner_area_m2 + gap;
+  return true;
+}
+
+}  // namespace steepwalk::gait
