@@ -5,3 +5,4 @@ steepwalk_add_module(sim SOURCES src/dynamics.cpp src/integrator.cpp src/mjcf.cp
 target_include_directories(steepwalk_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                 $<INSTALL_INTERFACE:include>)
 install(DIRECTORY include/steepwalk DESTINATION include)
+add_subdirectory(harness)

@@ -1364,6 +1364,15 @@ requirements:
 
   # Requirements for steepwalk::gait, the static walk's motion generation (helper "gait"; IDs SW-GAIT-001 … 099).
   # The lead merges this draft into spec/requirements.yaml. Readings of the paper: docs/gait.md.
+  - id: SW-EST-016
+    statement: >-
+      Leg odometry treats each stance foot as a rigid sphere of radius r rolling without slip: the contact point
+      stays where the foot touched down and the centre moves by r (e × n), e the rotation vector of the lowerleg
+      since touchdown, with velocity ω_l × r n; the slip speed is that of the contact point.
+    source: "issue 3 §2 (distance within 2 %); the simulated foot is a rigid sphere (issue 4)"
+    verification: "test: synthetic walks whose feet roll (fixed point of IK and rolling); 2.5 m groove walk in the simulator (docs/performance.md, summary.json: 1.046 m estimated vs 1.041 m true over 1 m)"
+    tests: [estimation_odometry, estimation_odometry_groove_length]
+
   - id: SW-GAIT-001
     statement: >-
       StaticWalk runs the state machine of Fig. 4: move-CoM for t_mcom (4 s), unload for t_load (2.5 s), swing (t_sw =
@@ -1452,6 +1461,14 @@ requirements:
     source: "paper Sec. 3.3 (step length w.r.t. the hip), Fig. 5; reading in docs/gait.md"
     verification: "test: gait_unit swing_shape_clearance_and_touchdown_point recomputes the target from the hip"
     tests: [gait_unit]
+  - id: SW-GAIT-019
+    statement: >-
+      A halted walk is left with resume() only once the robot stands (not during a swing, nor after no-ground); the
+      gait sequence then continues with the leg after the last completed step. The C ABI resumes a walk the caller
+      asked for once the safety monitor is back to continue, towards the same estimated end distance.
+    source: "issue 3 §3 (degraded: a clear way back); issue 5 §1"
+    verification: "test: gait_unit resume_continues_the_sequence_after_a_halt"
+    tests: [gait_unit]
   - id: SW-GAIT-010
     statement: >-
       The swing path (C² piecewise quintic through lift-off, via-point and pre-touchdown knots) reaches the step height
@@ -1522,3 +1539,295 @@ requirements:
     source: "paper Sec. 4.2; brief of the gait helper (closed loop)"
     verification: "test: gait_closed_loop groove_50_deg_one_gait_cycle and ..._torque_rows (release-only)"
     tests: [gait_closed_loop]
+
+  # Requirements for the groove-walk harness, `steepwalk groove`, scripts/run-groove and the report (helper
+  # "harness"; IDs SW-HARN-001 … SW-HARN-099). The lead merges this draft into spec/requirements.yaml.
+  - id: SW-HARN-001
+    statement: >-
+      steepwalk::harness::run_walk closes the loop simulator → sw_sensors → sw_step → joint torques → simulator at
+      1 kHz and drives the controller only through the C ABI (sw_create, sw_set_terrain, sw_walk, sw_step,
+      sw_get_telemetry[_ext], sw_get_counters, sw_destroy); the library steepwalk_harness links exactly steepwalk::sim,
+      steepwalk::model and steepwalk::steepwalk. The controller is given the operator's terrain (the normal of the
+      terrain feature under each foot, rotated by the configured normal error, and the controller's μ) and the walk
+      distance; a controller answering SW_ERR_NOT_READY to sw_walk is tolerated (the robot then stands until the max
+      time).
+    source: "issue 5 §2–§3 (\"drive the controller only through the C ABI, as other simulators will\")"
+    verification: >-
+      test — harness_stand runs closed-loop stands through the ABI (and a refused walk); inspection — run.cpp is the
+      only harness source calling sw_*, and spec_module_graph (check_module_graph.py) allows only sim, model and
+      steepwalk for steepwalk_harness
+    tests: [harness_stand]
+  - id: SW-HARN-002
+    statement: >-
+      The judge measures forward travel as the simulator's true base x at the end minus at the start (the heading at
+      start is +x) and passes the distance criterion when it is ≥ distance − 0.05 m; the controller's estimate
+      (sw_telemetry.distance_walked_m) is reported next to it but never judged.
+    source: "issue 5 §3 (\"Passes means\": true forward travel ≥ the distance − 0.05 m; judged from ground truth)"
+    verification: "test — harness_unit scripts travels of distance − 0.051 m (fail) and − 0.049 m (pass)"
+    tests: [harness_unit]
+  - id: SW-HARN-003
+    statement: >-
+      The judge declares a fall, with its time and reason, at the first tick with |roll| ≥ 20° or |pitch| ≥ 20° (Z-Y-X
+      angles of the true base orientation) or the base more than 0.15 m below its start height; run_walk then
+      simulates linger_s (1 s) more and ends the run.
+    source: "issue 5 §3 (no fall: |roll|, |pitch| < 20°, base never more than 0.15 m below its start height)"
+    verification: "test — harness_unit scripts a roll of 20.5°, a pitch of −21° and a drop of 0.151 m (each detected at the scripted tick) and 19.9°/0.149 m (not a fall)"
+    tests: [harness_unit]
+  - id: SW-HARN-004
+    statement: >-
+      The judge records each foot's slip during each stance — the simulator's largest tangential displacement of the
+      foot's contact point since touchdown (Simulator::foot_slip_m), closed at each lift-off and at the end of the
+      run — and fails the slip criterion when any stance exceeds 2 cm; it also records the first time a foot in
+      contact exceeds 2 cm.
+    source: "issue 5 §3 (each foot's slip during each stance ≤ 2 cm); issue 4 (slip definition)"
+    verification: >-
+      test — harness_unit scripts a 3 cm slip that ends at a lift-off (recorded with that lift-off's time, first
+      violation while sliding), a 1.99 cm slip (passes), and feet of a PD-held robot sliding down a single 50° plane
+      with μ = 1 in the simulator (detected)
+    tests: [harness_unit]
+  - id: SW-HARN-005
+    statement: >-
+      The judge fails the link-contact criterion when any of the simulator's non-foot contact spheres (thigh and shin
+      capsules, trunk box corners; sim/contact.hpp) touches the terrain, and names the spheres and the first time.
+    source: "issue 5 §3 (no shin, thigh or trunk contact with the walls)"
+    verification: "test — harness_unit scripts an LF shin contact and places the simulated trunk in the ground"
+    tests: [harness_unit]
+  - id: SW-HARN-006
+    statement: >-
+      From the controller's outputs the judge fails a run with any SW_SAFE_STOP, with fewer than 99.9 % of sw_step
+      calls returning SW_OK, or with any tick whose telemetry qp_status is not solved (certified); it counts statuses,
+      phases and the ticks of every fault bit.
+    source: "issue 5 §3 (no SW_SAFE_STOP, ≥ 99.9 % of ticks SW_OK, every QP solve certified)"
+    verification: "test — harness_unit scripts degraded ticks at exactly 99.9 % (pass) and one more (fail), an uncertified QP tick, fault bits and a safe stop"
+    tests: [harness_unit]
+  - id: SW-HARN-007
+    statement: >-
+      The judge measures the minimum friction-cone margin μ f_n − |f_t| of the simulated contact forces on the true
+      circular cone (simulator μ, true terrain normal) and of the controller's desired forces on its own cone
+      (controller μ, the normals it was given), over stance legs with f_n ≥ 20 N; the feedback ratio
+      ∫|τ_PD|dt / ∫|τ|dt over the stance legs' joints (telemetry_ext.tau_pd_Nm, sw_command.tau_Nm); the time each joint
+      is commanded at or beyond the model's torque limit; QP statistics (status counts, iterations, KKT, wrench
+      residual) and the wall time of sw_step measured outside the call (mean, p50, p99, max).
+    source: "issue 5 §2 (headline numbers); paper Sec. 4.2.2 (feedback ratio, Fig. 8–9)"
+    verification: "test — harness_unit checks the margins of a force 30° off its normal, a force below 20 N left unscored, the ratio of scripted torques and 3 ms of saturation"
+    tests: [harness_unit]
+  - id: SW-HARN-008
+    statement: >-
+      With an output directory a run writes sim.csv (the simulator's own log) and controller.csv (the telemetry next
+      to the truth: desired/estimated/true CoM, base position and rpy, desired, estimated and simulated GRFs with their
+      normal and tangential parts, phase, swing leg, status, faults, QP figures, stance and contact flags, τ_PD and τ)
+      at 100 Hz with the documented headers, and summary.json with at least pass, distance_m, distance_est_m,
+      max_stance_slip_m, slip_per_foot_m, fell, min_cone_margin_N, min_cone_margin_des_N, feedback_ratio,
+      realtime_factor, wall_s, sim_s, the criteria, QP statistics, saturation per joint, fault counts and the options.
+    source: "issue 5 §2 (CSV logs 100 Hz, summary.json keys)"
+    verification: "test — harness_cli_schema runs a 2 s groove stand and checks every key and type, the CSV headers, row counts and 10 ms spacing"
+    tests: [harness_cli_schema]
+  - id: SW-HARN-009
+    statement: >-
+      scripts/report/make_report.py writes a self-contained report.html (no external references) with the paper's
+      Fig. 6 (CoM tracking), Fig. 7 (base orientation), Fig. 8 (LF desired vs estimated GRFs) and Fig. 9 (all GRFs
+      against the friction-cone bounds for μ 0.5 and 1.0) made from the run and embedded as base64 PNGs, and a table of
+      the criteria and headline numbers; `steepwalk groove` runs it unless --no-report.
+    source: "issue 5 §2 (report.html, self-contained, Fig. 6–9, headline numbers)"
+    verification: "test — harness_cli_report checks four decodable PNG data URIs, no external src/href, the figure titles and table rows"
+    tests: [harness_cli_report]
+  - id: SW-HARN-010
+    statement: >-
+      `steepwalk groove` takes --angle, --mu-sim, --mu-ctrl, --torque-limits on|off|lever, --noise on|off, --seed,
+      --distance, --terrain flat|slope|slope-up|groove, --variant wbc|high-gain-pd|flat-normals|gravity-comp,
+      --normal-error, --max-time, --out, --no-report, --quiet (and the truth perturbations), lists them in --help,
+      shows progress on stderr (a bar on a terminal, a line per 10 % otherwise) and exits 0 on pass, 1 on fail, 2 on a
+      usage error.
+    source: "issue 5 §2 (options, progress bar, exit code says pass/fail)"
+    verification: "test — harness_cli_usage checks --help, nine bad command lines (exit 2 with the usage), an unfinished walk (exit 1, FAIL printed, summary pass = false) and the progress lines"
+    tests: [harness_cli_usage]
+  - id: SW-HARN-011
+    statement: >-
+      scripts/run-groove installs missing packages (scripts/install-deps), configures the release preset, builds only
+      the CLI, runs build/release/src/cli/steepwalk groove "$@", prints where the report is and exits with the
+      command's status.
+    source: "issue 5 §2 (the README's main command)"
+    verification: "inspection (automated) — harness_run_groove_script checks the script's syntax, steps, order and exit status statically (running it would rebuild build/release)"
+    tests: [harness_run_groove_script]
+  - id: SW-HARN-012
+    statement: >-
+      Through the C ABI, the controller holds HyQ for 5 s in the 50° groove (controller μ 0.5, wall μ 1.0, 150 N m
+      torque limits, sensor noise) and on flat ground, and the run passes every stand criterion of the judge: no fall,
+      slip < 5 mm, no link contact, no safe stop, 100 % SW_OK, every QP certified, simulated forces inside the true
+      cone, no foot losing contact.
+    source: "issue 5 §3 (acceptance criteria applied to a stand); Sec. 4.2 (the robot starts inside the groove)"
+    verification: "test — harness_stand (two seeds in the groove, one on flat ground)"
+    tests: [harness_stand]
+  - id: SW-HARN-013
+    statement: >-
+      The truth can be perturbed per run — every link's mass and inertia scaled, the whole-robot CoM moved by a
+      base-frame offset, the actuators' torque lag and the sensor delay set — while the controller keeps its nominal
+      model; the controller's normals can be rotated about the groove axis (each wall steeper, or all rolled).
+    source: "issue 5 §3 (seeds perturbing mass ±5 %, CoM ±1 cm, wall μ, torque lag, sensor delay; slope-estimate error 18°)"
+    verification: "test — harness_unit checks mass × 1.05 and the CoM shift of the perturbed model exactly, and the normals' angles from vertical under both rotation modes"
+    tests: [harness_unit]
+
+  # Requirements for the fuzz targets (helper "fuzz"; IDs SW-FUZZ-001 … SW-FUZZ-099). Issue 3 §5 ("Start fuzz/").
+  # The lead merges this draft into spec/requirements.yaml. How to run and read the targets: docs/fuzzing.md.
+  # Every requirement is checked twice: by libFuzzer (scripts/fuzz, clang + ASan/UBSan, bounded time) and by the
+  # replay ctests below, which feed the checked-in seed corpus through the same invariant code compiled with g++.
+  - id: SW-FUZZ-001
+    statement: >-
+      For any QP decoded from bytes (n ≤ 12, m ≤ 20; H PD, PSD, low rank, indefinite, asymmetric or ill-conditioned;
+      bounds finite, absent (±inf, |b| ≥ 1e20) or NaN; lo > hi; non-finite and huge entries) every steepwalk::qp
+      solver instantiation (Dynamic, <12, 20> with and without the fast path, <9, 15>) returns without a crash or
+      undefined behaviour, with a status of the enum, a NUL-terminated message and a finite objective.
+    source: "issue 3 §5 (fuzz target building a QP from bytes; no crash, statuses consistent)"
+    verification: "test — fuzz_qp under ASan/UBSan (scripts/fuzz); fuzz_qp_regression replays the seed corpus"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-002
+    statement: >-
+      Invalid input (decided by the fuzzer from the data: a non-finite entry of H, g or C, |entry| > max_magnitude,
+      a NaN bound, lo > hi with both present, H asymmetric beyond symmetry_tolerance·(1 + max|H|), n or m above the
+      solver's capacity) gives kInvalidInput, and kInvalidInput is never returned for valid input.
+    source: "solver.hpp Status::kInvalidInput; issue 3 §5 brief (invalid input ⇒ kInvalidInput, never kSolved)"
+    verification: "test — fuzz_qp compares the status with its own judgement of every decoded problem"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-003
+    statement: >-
+      kSolved ⇒ the KKT certificate of certificate.hpp, recomputed by the fuzzer in long double from (problem, x, y, z),
+      holds: stationarity, primal feasibility, dual sign and complementarity each ≤ kkt_tolerance plus the bound on
+      the error of evaluating that residual in double (γ_k·Σ|terms|, k the longest dot product); the reported kkt is
+      ≤ kkt_tolerance and the reported objective equals ½xᵀHx + gᵀx to 1e-12 of its scale.
+    source: "certificate.hpp (scaled KKT residuals); issue 3 §5 brief (certificate holds when recomputed)"
+    verification: "test — fuzz_qp recomputes the certificate independently of certificate.cpp after every solve"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-004
+    statement: >-
+      kPrimalInfeasible ⇒ (y, z) is a Farkas certificate verified independently by the fuzzer (not all zero, no
+      multiplier on an absent bound, ‖Cᵀy + z‖ and the bound sum within the tolerances of check_farkas);
+      kUnbounded ⇒ direction() is a verified ray (H d ≈ 0, gᵀd < 0, in the recession cone) and H is not clearly
+      positive definite.
+    source: "certificate.hpp (FarkasCheck, RayCheck)"
+    verification: "test — fuzz_qp verify_farkas / verify_ray after every such status"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-005
+    statement: >-
+      The convexity verdict agrees with the eigenvalues of H computed by the fuzzer (Eigen's SelfAdjointEigenSolver):
+      min eig < −1e-7·max|eig| ⇒ kNonConvex; kNonConvex ⇒ min eig < −1e-11·max|eig| and Result::min_eigenvalue equals
+      the computed one to 1e-8·max|eig|; min eig > 1e-7·max|eig| ⇒ never kNonConvex.
+    source: "solver.hpp Status::kNonConvex (nonconvex_tolerance relative to ‖H‖)"
+    verification: "test — fuzz_qp facts_of() eigenvalues vs the status"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-006
+    statement: >-
+      x, y, z and direction() are finite after every solve, whatever the status, and have the problem's sizes
+      (n, m, n, n) whenever the problem fits the solver; every active-set entry indexes a constraint of the problem.
+    source: "solver.hpp Result (always fully written); issue 3 §5 brief (x finite whenever a point is returned)"
+    verification: "test — fuzz_qp solve_and_check()"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-007
+    statement: >-
+      Solving the same problem again with warm start gives a consistent status: kInvalidInput and kNonConvex
+      reproduce exactly; kSolved is never paired with kPrimalInfeasible or kUnbounded, nor kPrimalInfeasible with
+      kUnbounded; with the automatic iteration limit a certified cold solve certifies again from its own active set.
+    source: "solver.hpp solve(warm_start): the answer equals a cold start's"
+    verification: "test — fuzz_qp run(): cold, then warm, on the same solver object"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-008
+    statement: >-
+      The dynamic solver and the fixed instantiations (with the fast path on or off) give consistent statuses on the
+      same problem (as in SW-FUZZ-007), and two certified answers of a strictly convex problem with condition ≤ 1e4
+      agree: ‖x₁ − x₂‖∞ ≤ 10·√(kkt_tolerance·cond)·(1 + ‖x‖∞).
+    source: "solver.hpp (fast path returns the same optimum or hands over); uniqueness of a strictly convex optimum"
+    verification: "test — fuzz_qp run(): the chosen solver vs a fresh Solver<Dynamic>"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-009
+    statement: >-
+      A neighbouring problem (g perturbed by 1e-3 of the data scale) warm-started from the previous solve satisfies
+      SW-FUZZ-001 … 006 and is consistent with a cold solve of it (the controller's tick-to-tick use).
+    source: "issue 3 §1 (QP solved every tick, warm-started); solver.hpp warm start"
+    verification: "test — fuzz_qp run() with the perturbed re-solve bit"
+    tests: [fuzz_qp_regression]
+  - id: SW-FUZZ-020
+    statement: >-
+      Any sequence of C-ABI calls decoded from bytes (sw_create/sw_destroy, sw_set_terrain with valid, tilted,
+      per-leg, zero, non-unit or non-finite normals and μ zero, negative, NaN, inf or huge, sw_walk with fuzzed
+      distances, sw_step with sensor frames from the standing frame with fuzzed fields — NaN, ±inf, ±1e300, offsets,
+      raw bit patterns — and time going backwards, stalling, jumping or non-finite, sw_estop, sw_clear_faults,
+      sw_get_telemetry[_ext], sw_get_counters, NULL controller/argument pointers, the name functions) runs without a
+      crash, undefined behaviour or leak, and every return value is a defined sw_status.
+    source: "issue 3 §4 (NULL pointers, bad normals, μ ≤ 0, NaN anywhere → documented status, nothing crashes), §5"
+    verification: "test — fuzz_abi under ASan/UBSan (scripts/fuzz); fuzz_abi_regression replays the seed corpus"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-021
+    statement: >-
+      Whenever out is not NULL, sw_step overwrites every field of sw_command (pre-filled by the fuzzer with a
+      sentinel pattern): status equals the return value, phase is a sw_phase, swing_leg is in −1…3, faults has only
+      bits below SW_NUM_FAULT_BITS, and all twelve torques are finite with |τ| ≤ 150 N m; also for sw_step(NULL, ...).
+    source: "issue 3 §4 (writes every field of out, on errors too; finite torques)"
+    verification: "test — fuzz_abi check_command() after every sw_step"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-022
+    statement: >-
+      Until sw_set_terrain has returned SW_OK, sw_step returns SW_ERR_NOT_READY (or SW_ERR_INVALID_ARGUMENT when s or
+      out is NULL) and sets SW_FAULT_NOT_READY; afterwards it never returns SW_ERR_NOT_READY nor sets that bit, and
+      sw_step(c, NULL, out) returns SW_ERR_INVALID_ARGUMENT.
+    source: "issue 3 §4 (before sw_set_terrain succeeds, sw_step returns SW_ERR_NOT_READY); steepwalk.h fault bits"
+    verification: "test — fuzz_abi check_step() tracks readiness from the calls it made"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-023
+    statement: >-
+      For every non-negative sw_step status, SW_SAFE_STOP ⇔ (SW_FAULT_DAMPING or SW_FAULT_LATCHED set), and
+      SW_FAULT_DAMPING ⇒ SW_PHASE_SAFE; SW_ERR_INVALID_ARGUMENT ⇒ SW_FAULT_INVALID_INPUT.
+    source: "steepwalk.h (severity actions; SW_FAULT_* documentation)"
+    verification: "test — fuzz_abi check_step()"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-024
+    statement: >-
+      After sw_estop returns SW_OK, every sw_step of a ready controller (other than an argument error) returns
+      SW_SAFE_STOP with SW_FAULT_LATCHED and SW_FAULT_ESTOP until sw_clear_faults returns SW_OK; sw_estop on a
+      controller always returns SW_OK, sw_clear_faults SW_OK or SW_ERR_NOT_READY.
+    source: "steepwalk.h (sw_estop latches until sw_clear_faults)"
+    verification: "test — fuzz_abi estop/clear_faults operations and check_step()"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-025
+    statement: >-
+      sw_set_terrain never accepts a NULL terrain, a normal with a non-finite component, a zero normal, or μ that is
+      not a finite positive number; every call on a controller that returns an error is counted in terrain_rejected.
+    source: "issue 3 §4 (non-unit or zero normals, μ ≤ 0, NaN → the documented status; the counters say what happened)"
+    verification: "test — fuzz_abi set_terrain() modes 3, 5, 7 and the μ specials"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-026
+    statement: >-
+      sw_get_counters equals the fuzzer's own count of the calls it made: steps, each status_* (by the returned
+      status), terrain_rejected exactly; fault_ticks[k] between the ticks seen with bit k and that plus the ticks
+      stepped without out; qp_solves and qp_fallbacks monotonic and ≤ steps.
+    source: "steepwalk.h sw_counters; issue 3 §4 (the counters say what happened)"
+    verification: "test — fuzz_abi check_counters() at fuzzed points and at the end of every input"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-027
+    statement: >-
+      sw_walk rejects a non-finite or negative distance (error status); NULL controllers give SW_ERR_INVALID_ARGUMENT
+      from sw_set_terrain, sw_walk, sw_step, sw_estop, sw_clear_faults, sw_get_telemetry[_ext] and sw_get_counters,
+      and so do NULL output pointers of the getters.
+    source: "issue 3 §4 (NULL pointers → the documented status)"
+    verification: "test — fuzz_abi walk(), null_step() and the NULL variants of every getter"
+    tests: [fuzz_abi_regression]
+  - id: SW-FUZZ-028
+    statement: >-
+      sw_get_telemetry and sw_get_telemetry_ext with valid pointers return SW_OK and write finite estimates, forces,
+      residuals and torques (whatever sensor data came before), contact and stance flags in {0, 1}, torque limits in
+      [0, 150] N m; the name functions return non-empty NUL-terminated strings for any argument, and sw_status_name
+      knows every defined status.
+    source: "steepwalk.h sw_telemetry / sw_telemetry_ext; name functions are pure"
+    verification: "test — fuzz_abi telemetry(), telemetry_ext(), names()"
+    tests: [fuzz_abi_regression]
+
+  - id: SW-HARN-014
+    statement: >-
+      Acceptance (issue 5 §3), judged from the simulator's ground truth with the controller driven only through the
+      C ABI: HyQ walks 2.5 m in the 50° groove (controller μ 0.5, wall μ 1.0, 150 N m limits, sensor noise, torque
+      limits as QP rows) with truth perturbations (mass ±5 %, CoM ±1 cm, wall μ 0.8–1.2, torque lag 2–10 ms, 0–2 ms
+      sensor delay) for seeds 1, 2, 3, 4, 6, 7, 10 (seeds 5, 8, 9 fall: open, issue 5); flat ground 2 m; the 50° walk
+      with the lever torque model; the three baselines stand on flat ground (positive controls), baseline (2) walks
+      2 m there, and at 50° each slips first and then falls; the 60° groove with limits on is reported for both torque
+      handlings.
+    source: "issue 5 §3"
+    verification: "test: ctest -L acceptance (Release)"
+    tests: [harness_accept_flat2, harness_accept_groove50_seed1, harness_accept_groove50_seed2, harness_accept_groove50_seed3, harness_accept_groove50_seed4, harness_accept_groove50_seed6, harness_accept_groove50_seed7, harness_accept_groove50_seed10, harness_accept_groove50-lever, harness_accept_groove60-limits-on, harness_accept_baseline-high-gain-pd, harness_accept_baseline-flat-normals, harness_accept_baseline-gravity-comp]

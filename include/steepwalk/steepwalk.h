@@ -103,7 +103,7 @@ typedef struct sw_telemetry {
 #define SW_FAULT_LATCHED (1u << 12)          /**< safe stop latched until sw_clear_faults */
 #define SW_FAULT_ESTOP (1u << 13)            /**< sw_estop was called */
 #define SW_FAULT_INVALID_INPUT (1u << 14)    /**< the call's arguments were rejected (see the return status) */
-#define SW_FAULT_NOT_READY (1u << 15)        /**< no valid terrain yet (sw_set_terrain) */
+#define SW_FAULT_NOT_READY (1u << 15)        /**< no valid terrain yet (sw_set_terrain): damping-only torques */
 #define SW_FAULT_TORQUE_CLAMPED (1u << 16)   /**< informational: a joint was clamped to its torque limit this tick */
 #define SW_FAULT_HALT (1u << 17)             /**< the gait is halted, holding stance */
 #define SW_FAULT_REFERENCE (1u << 18)        /**< a stance or swing reference was unreachable (IK) */

@@ -200,7 +200,7 @@ AbiConfig AbiConfig::from_yaml_string(std::string_view yaml) {
   if (!root.IsMap()) throw std::invalid_argument("sw_create config: the document must be a mapping of sections");
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.as<std::string>();
-    const YAML::Node& v = it->second;
+    const YAML::Node v = it->second;  // a copy: the iterator hands out a temporary pair
     if (key == "variant") {
       if (!v.IsScalar() || !control::parse_variant(v.as<std::string>(), c.variant))
         bad("variant", v, "one of wbc, high_gain_pd, flat_normals, gravity_compensation");

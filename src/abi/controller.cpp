@@ -190,7 +190,7 @@ int32_t Controller::step(const sw_sensors* s, sw_command* out) noexcept {
   }
   if (!terrain_ok_) {
     damping(s, *out);
-    out->faults = SW_FAULT_NOT_READY | SW_FAULT_DAMPING;
+    out->faults = SW_FAULT_NOT_READY;  // damping-only torques, but not a safe stop: nothing has failed yet
     out->phase = SW_PHASE_STAND;
     return finish(*out, SW_ERR_NOT_READY);
   }
@@ -259,8 +259,8 @@ int32_t Controller::step(const sw_sensors* s, sw_command* out) noexcept {
   if (dec.level == safety::Level::kDegraded || (prev_controller_faults_ & SW_FAULT_HALT)) {
     if (!gait_.halted()) gait_.halt();
   } else if (gait_.halted() && gait_.phase() == gait::Phase::kStand && !gait_.no_ground() &&
-             !(prev_controller_faults_ & SW_FAULT_HALT)) {
-    gait_.reset(gait_input());
+             !(prev_controller_faults_ & SW_FAULT_HALT) && gait_.resume()) {
+    // the sequence goes on with the next leg; the walk continues to the distance the caller asked for
     const double remaining = walk_end_m_ - e.distance_walked_m;
     if (walk_active_ && remaining > 0.0 && gait_.walk(remaining)) {
       walk_end_m_ = e.distance_walked_m + remaining;
@@ -287,6 +287,8 @@ int32_t Controller::step(const sw_sensors* s, sw_command* out) noexcept {
     in_.mu[u] = mu_;
   }
   wbc_.compute(in_, out_);
+  counters_.qp_solves += out_.wbc_updated ? 1u : 0u;
+  counters_.qp_fallbacks += out_.fallback && out_.wbc_updated ? 1u : 0u;
   control::apply_baseline(config_.variant, config_.baseline_gains, model_, in_, out_);
   const std::uint32_t mapped = map_controller_faults(out_.faults);
   prev_controller_faults_ = mapped;

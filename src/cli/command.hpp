@@ -36,4 +36,8 @@ extern const std::string_view kQpUsage;
 int run_sim_command(Args args);
 extern const std::string_view kSimUsage;
 
+/// `steepwalk groove ...` (groove_command.cpp): one closed-loop walk through the C ABI, judged from ground truth.
+int run_groove_command(Args args);
+extern const std::string_view kGrooveUsage;
+
 }  // namespace steepwalk::cli

@@ -165,6 +165,11 @@ void StateEstimator::reset(const SensorFrame& s, const std::array<Vec3, kNumLegs
   st.base_vel_W.setZero();
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     f.anchor_W[i] = st.base_pos_W + foot_rel_W[i];
+    {
+      Mat3 R_lB, axes_B;
+      model_.lowerleg_orientation(static_cast<Leg>(i), model::leg_joints(s.q, static_cast<Leg>(i)), R_lB, axes_B);
+      f.lower_R_W[i] = R_WB * R_lB;
+    }
     f.debounce[i] = 0;
     f.slip_vel_W[i].setZero();
     st.foot_pos_W[i] = f.anchor_W[i];
@@ -245,18 +250,31 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
   // Leg kinematics of every foot: position relative to the base origin and velocity relative to the base, in W.
   std::array<Vec3, kNumLegs> foot_rel_W{};
   std::array<Vec3, kNumLegs> foot_vel_rel_W{};
+  std::array<Mat3, kNumLegs> lower_R_W{};
+  std::array<Vec3, kNumLegs> roll_vel_W{};  // ω_l × r n: the centre velocity of a sphere rolling without slip
   std::array<bool, kNumLegs> stance{};
   Vec3 p_kept = Vec3::Zero();
   int n_kept = 0;
+  const double r = model_.foot_radius();
+  // Centre of a stance foot: the anchor plus the rolling since the latch, r (e(R_l R_l,0ᵀ) × n).
+  auto centre_W = [&](std::size_t i) -> Vec3 {
+    const Eigen::AngleAxisd aa(Mat3(lower_R_W[i] * f.lower_R_W[i].transpose()));
+    return f.anchor_W[i] + r * (aa.angle() * aa.axis()).cross(f.normal_W[i]);
+  };
   for (Leg leg : model::kAllLegs) {
     const auto i = static_cast<std::size_t>(leg);
     const Vec3 q_leg = model::leg_joints(s.q, leg);
     foot_rel_W[i] = R_WB * model_.foot_position(leg, q_leg);
     foot_vel_rel_W[i] = R_WB * (model_.foot_jacobian(leg, q_leg) * model::leg_joints(s.qd, leg));
+    Mat3 R_lB, axes_B;
+    model_.lowerleg_orientation(leg, q_leg, R_lB, axes_B);
+    lower_R_W[i] = R_WB * R_lB;
+    const Vec3 omega_l = st.omega_W + R_WB * (axes_B * model::leg_joints(s.qd, leg));
+    roll_vel_W[i] = r * omega_l.cross(f.normal_W[i]);
     stance[i] = expected_stance_[i] && st.contact[i];
     if (stance[i] && st.stance[i]) {
-      // A stance foot is still in W: p_B = anchor − R p_foot.
-      p_kept += f.anchor_W[i] - foot_rel_W[i];
+      // A stance foot's centre only rolls in W: p_B = centre − R p_foot.
+      p_kept += centre_W(i) - foot_rel_W[i];
       ++n_kept;
     }
   }
@@ -270,13 +288,14 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     if (stance[i] && !st.stance[i]) {
       f.anchor_W[i] = p_latch + foot_rel_W[i];
+      f.lower_R_W[i] = lower_R_W[i];
       ++touchdowns;
     }
     st.stance[i] = stance[i];
     if (stance[i]) {
-      // v_B = −R J q̇ − ω × R p_foot for a foot at rest.
-      p_leg += f.anchor_W[i] - foot_rel_W[i];
-      v_leg += -foot_vel_rel_W[i] - st.omega_W.cross(foot_rel_W[i]);
+      // v_B = v_centre − R J q̇ − ω × R p_foot, v_centre = ω_l × r n for a foot rolling without slip.
+      p_leg += centre_W(i) - foot_rel_W[i];
+      v_leg += roll_vel_W[i] - foot_vel_rel_W[i] - st.omega_W.cross(foot_rel_W[i]);
       ++n_stance;
     }
   }
@@ -294,7 +313,8 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     st.foot_pos_W[i] = st.base_pos_W + foot_rel_W[i];
     if (st.stance[i]) {
-      const Vec3 v_foot = st.base_vel_W + st.omega_W.cross(foot_rel_W[i]) + foot_vel_rel_W[i];
+      // slip: the contact point's velocity, i.e. the centre's minus its rolling
+      const Vec3 v_foot = st.base_vel_W + st.omega_W.cross(foot_rel_W[i]) + foot_vel_rel_W[i] - roll_vel_W[i];
       const Vec3& n = f.normal_W[i];
       f.slip_vel_W[i] += slip_gain * ((v_foot - v_foot.dot(n) * n) - f.slip_vel_W[i]);
       st.foot_slip_speed[i] = f.slip_vel_W[i].norm();

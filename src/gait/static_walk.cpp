@@ -155,6 +155,12 @@ bool StaticWalk::walk(double distance_m) noexcept {
 
 void StaticWalk::halt() noexcept { halt_ = true; }
 
+bool StaticWalk::resume() noexcept {
+  if (!halt_ || phase_ != Phase::kStand || no_ground_) return false;
+  halt_ = false;
+  return true;
+}
+
 bool StaticWalk::forces_exist(const GaitInput& in, Leg swing_leg, const Vec3& com_W) noexcept {
   int c = 0;
   for (int leg = 0; leg < model::kNumLegs; ++leg) {

@@ -389,6 +389,13 @@ Vec3 HyqModel::joint_lower(Leg leg) const noexcept { return params_.legs[static_
 Vec3 HyqModel::joint_upper(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].position_upper; }
 Vec3 HyqModel::hip_position(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].joint_origin[0].xyz; }
 
+void HyqModel::lowerleg_orientation(Leg leg, const Vec3& q_leg, Mat3& R_B, Mat3& axes_B) const noexcept {
+  LegFrames f;
+  leg_frames(leg, q_leg, f);
+  R_B = f.R[2];
+  for (int j = 0; j < kJointsPerLeg; ++j) axes_B.col(j) = f.axis_B[j];
+}
+
 Vec3 HyqModel::com(const JointVector& q) const noexcept {
   std::array<Mat3, kNumBodies> R;
   std::array<Vec3, kNumBodies> p;

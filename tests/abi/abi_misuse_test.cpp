@@ -37,7 +37,7 @@ void check_written(const sw_command& c, int32_t status) {
   BOOST_TEST((c.swing_leg >= -1 && c.swing_leg <= 3));
   BOOST_TEST(c.faults < (1u << SW_NUM_FAULT_BITS));
   // SW_SAFE_STOP ⇔ damping-only torques
-  BOOST_TEST(((c.status == SW_SAFE_STOP) == ((c.faults & SW_FAULT_DAMPING) != 0) || c.status < 0));
+  BOOST_TEST(((c.status == SW_SAFE_STOP) == ((c.faults & SW_FAULT_DAMPING) != 0)));
 }
 
 // The groove stand of the model (tests/control), as sensor frames with the previous command as measured torque.

@@ -19,7 +19,7 @@ steepwalk_add_test(estimation_odometry
   SOURCES estimation_odometry_test.cpp
   ARGS --log_level=message --run_test=!slow_walk_of_2p5_m_at_1_kHz
   LIBS steepwalk::estimation steepwalk_testing
-  REQS SW-EST-006 SW-EST-007 SW-EST-008 SW-EST-009 SW-EST-010 SW-EST-012
+  REQS SW-EST-006 SW-EST-007 SW-EST-008 SW-EST-009 SW-EST-010 SW-EST-012 SW-EST-016
   LABELS estimation)
 # The groove's 2.5 m at 1 cm/s and 1 kHz (250 000 ticks) as its own ctest, so that each stays short in the
 # sanitizer build (about a minute of CPU there).
@@ -27,7 +27,7 @@ add_test(NAME estimation_odometry_groove_length
          COMMAND estimation_odometry --log_level=message --run_test=slow_walk_of_2p5_m_at_1_kHz
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 steepwalk_test_properties(estimation_odometry_groove_length
-  REQS SW-EST-007 SW-EST-008 SW-EST-012
+  REQS SW-EST-007 SW-EST-008 SW-EST-012 SW-EST-016
   LABELS estimation)
 
 steepwalk_add_test(estimation_standing

@@ -186,6 +186,8 @@ WalkResult run_walk(const WalkOptions& o) {
   double vel_sq = 0.0;
   double com_vel_sq = 0.0;
   long n_vel = 0;
+  std::array<Mat3, 4> R_l0{};
+  std::array<bool, 4> rolling{};
   for (long i = 0; i <= steps; ++i) {
     const double t = static_cast<double>(i) * o.dt_s;
     const Mat3 R = walk.R(t);
@@ -202,10 +204,28 @@ WalkResult run_walk(const WalkOptions& o) {
     std::array<bool, 4> expected{};
     for (Leg leg : kAllLegs) {
       const Walk::Foot& ft = feet[Walk::idx(leg)];
+      const std::size_t u = Walk::idx(leg);
       Vec3 q_leg;
       if (m.inverse_kinematics(leg, R.transpose() * (ft.pos_W - b), q_leg) != HyqModel::IkStatus::kOk) {
         ++res.ik_failures;
       }
+      // A stance foot is a rigid sphere that rolls without slipping: its contact point stays where it touched down
+      // and its centre moves by r (e × n), e the lowerleg's rotation vector since touchdown (fixed point: q ↔ e).
+      Mat3 R_lB, axes_B;
+      if (!ft.swing && rolling[u]) {
+        for (int it = 0; it < 4; ++it) {
+          m.lowerleg_orientation(leg, q_leg, R_lB, axes_B);
+          const Eigen::AngleAxisd aa(Mat3(R * R_lB * R_l0[u].transpose()));
+          const Vec3 centre = ft.pos_W + m.foot_radius() * (aa.angle() * aa.axis()).cross(Vec3::UnitZ());
+          if (m.inverse_kinematics(leg, R.transpose() * (centre - b), q_leg) != HyqModel::IkStatus::kOk) {
+            ++res.ik_failures;
+          }
+        }
+      } else if (!ft.swing) {
+        m.lowerleg_orientation(leg, q_leg, R_lB, axes_B);
+        R_l0[u] = R * R_lB;  // touchdown (or the start): rolling starts here
+      }
+      rolling[u] = !ft.swing;
       steepwalk::model::set_leg_joints(q, leg, q_leg);
       const Vec3 f_W = Vec3(0.0, 0.0, m.total_mass() * st::kG * ft.load / total_load);
       steepwalk::model::set_leg_joints(s.tau, leg, st::leg_torques(m, leg, q_leg, R, f_W) + noise3(o.tau_noise_Nm));

@@ -432,6 +432,25 @@ BOOST_AUTO_TEST_CASE(no_ground_search_is_a_defined_event) {
   BOOST_TEST(!r.walk.no_ground());
 }
 
+// A halt is left with resume() only once the robot stands; the sequence then goes on with the next leg.
+BOOST_AUTO_TEST_CASE(resume_continues_the_sequence_after_a_halt) {
+  Rig r;
+  BOOST_TEST(!r.walk.resume());  // not halted
+  r.walk.walk(10.0);
+  BOOST_REQUIRE(r.run_until(12.0, [&] { return r.walk.phase() == Phase::kSwing; }));
+  const int first = r.walk.swing_leg();
+  r.walk.halt();
+  BOOST_TEST(!r.walk.resume());  // still swinging
+  BOOST_TEST(r.walk.halted());
+  BOOST_REQUIRE(r.run_until(6.0, [&] { return r.walk.phase() == Phase::kStand; }));
+  BOOST_TEST(r.walk.resume());
+  BOOST_TEST(!r.walk.halted());
+  BOOST_TEST(r.walk.walk(1.0));
+  BOOST_REQUIRE(r.run_until(12.0, [&] { return r.walk.swing_leg() >= 0; }));
+  BOOST_TEST(first == static_cast<int>(steepwalk::control::ControllerConfig{}.gait_sequence[0]));
+  BOOST_TEST(r.walk.swing_leg() == static_cast<int>(steepwalk::control::ControllerConfig{}.gait_sequence[1]));
+}
+
 BOOST_AUTO_TEST_CASE(halt_finishes_the_step_then_stands) {
   // During a swing: touchdown, load, stand.
   {

@@ -169,6 +169,8 @@ class StateEstimator {
     std::array<int, kNumLegs> debounce{};  // consecutive ticks beyond the threshold opposite to the state
     std::array<Vec3, kNumLegs> normal_W = detail::zero_leg_vectors();
     std::array<Vec3, kNumLegs> slip_vel_W = detail::zero_leg_vectors();  // low-passed tangential foot velocity
+    // lowerleg orientation in W when the anchor was latched: the foot sphere rolls from there (rolling_W())
+    std::array<Mat3, kNumLegs> lower_R_W{Mat3::Identity(), Mat3::Identity(), Mat3::Identity(), Mat3::Identity()};
     Vec3 com_B = Vec3::Zero();
     Vec3 start_pos_W = Vec3::Zero();
   };

@@ -110,6 +110,10 @@ class StaticWalk {
   /// Stop safely: a move-CoM stops, an unloading leg is loaded again, a swinging leg finishes (touchdown or
   /// search) and loads; then stand. Latched until reset().
   void halt() noexcept;
+  /// Leave a halt once it has come to rest: true (the halt flag cleared, nothing else changed: the gait sequence
+  /// continues with the leg after the last completed step, and walk() may start a new walk) if halted, standing and
+  /// without a no-ground event; false (nothing changes) otherwise.
+  bool resume() noexcept;
   /// One tick: writes ctrl.stance, f_min_N, f_max_N, desired, q_swing_ref, qd_swing_ref and walk_direction_W;
   /// leaves every other field (the estimated state, normals, μ) to the caller. An input with a non-finite time,
   /// pose, CoM, q, foot position or normal (or μ ≤ 0) advances nothing: the last outputs are repeated and
@@ -177,7 +181,6 @@ class StaticWalk {
   double distance_target_ = 0.0;
   double travelled_ = 0.0;
   Vec3 walk_origin_W_ = Vec3::Zero();
-  bool walk_origin_pending_ = false;
   Vec3 last_com_W_ = Vec3::Zero();
   Vec3 heading_W_ = Vec3::UnitX();
   Mat3 R_des_ = Mat3::Identity();

@@ -198,6 +198,10 @@ class HyqModel {
   [[nodiscard]] Vec3 joint_lower(Leg leg) const noexcept;   ///< rad, [HAA, HFE, KFE]
   [[nodiscard]] Vec3 joint_upper(Leg leg) const noexcept;   ///< rad
   [[nodiscard]] Vec3 hip_position(Leg leg) const noexcept;  ///< HAA origin in B (m)
+  /// Orientation of the leg's lowerleg (the link carrying the foot sphere) in B, R_B (3×3), and the three joint
+  /// axes in B as columns, axes_B (3×3): the lowerleg's angular velocity relative to the trunk is axes_B q̇_leg.
+  /// A rigid foot sphere in rolling contact moves its centre by ω × (r n), which leg odometry must account for.
+  void lowerleg_orientation(Leg leg, const Vec3& q_leg, Mat3& R_B, Mat3& axes_B) const noexcept;
 
   // ---- inertial quantities ----
 

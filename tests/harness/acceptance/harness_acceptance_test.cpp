@@ -1,0 +1,184 @@
+// DRAFT — not registered with CMake yet (the walk does not exist; sw_walk answers SW_ERR_NOT_READY until the gait
+// module is composed into the C ABI). The acceptance tests of issue 5 §3, every one judged from the simulator's
+// ground truth by harness::Judge through harness::run_walk (the controller only through its C ABI). Register them
+// with acceptance/CMakeLists.txt.draft (label `acceptance`, Release build) once `steepwalk groove` walks.
+//
+// Which scenario runs is chosen by the environment, so that ctest can run the slow walks in parallel (-j2):
+//   STEEPWALK_ACCEPT=<scenario> [STEEPWALK_ACCEPT_SEED=<n>]
+#define BOOST_TEST_MODULE harness_acceptance
+#define BOOST_TEST_DYN_LINK
+#include <boost/test/unit_test.hpp>
+
+#include <steepwalk/harness/run.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+namespace harness = steepwalk::harness;
+
+namespace {
+
+std::string scenario() {
+  const char* s = std::getenv("STEEPWALK_ACCEPT");
+  return s != nullptr ? s : "";
+}
+
+std::uint64_t seed_from_env() {
+  const char* s = std::getenv("STEEPWALK_ACCEPT_SEED");
+  return s != nullptr ? std::strtoull(s, nullptr, 10) : 1;
+}
+
+harness::RunResult run(const harness::RunOptions& o, const std::string& label) {
+  harness::RunOptions opt = o;
+  if (opt.output_dir.empty()) opt.output_dir = "acceptance-out/" + label;
+  const harness::RunResult r = harness::run_walk(opt);
+  const harness::JudgeReport& g = r.judge;
+  std::printf("%s: pass %d end %s travel %.3f m (est %.3f) slip %.4f m fell %d (t %.1f s, %s) first slip > 2 cm "
+              "%.1f s link %d safe %d ok %.5f qp uncertified %ld cone %.1f N (des %.1f N) feedback %.3f sim %.0f s "
+              "rtf %.1f\n",
+              label.c_str(), r.pass ? 1 : 0, r.end_reason.c_str(), g.distance_m, r.distance_est_m,
+              g.max_stance_slip_m, g.fell ? 1 : 0, g.fall_time_s, g.fall_reason.c_str(), g.first_slip_violation_s,
+              g.link_contact ? 1 : 0, g.safe_stop ? 1 : 0, g.ok_fraction, g.qp_uncertified, g.min_cone_margin_N,
+              g.min_cone_margin_des_N, g.feedback_ratio, r.sim_s, r.realtime_factor);
+  for (const harness::Criterion& c : g.criteria)
+    if (!c.pass)
+      std::printf("  failed %s: %g %s %g (%s)\n", c.name.c_str(), c.value, c.relation.c_str(), c.threshold,
+                  c.detail.c_str());
+  return r;
+}
+
+void expect_pass(const harness::RunResult& r) {
+  BOOST_TEST(r.walk_status == SW_OK);  // the controller accepted the walk
+  for (const harness::Criterion& c : r.judge.criteria) BOOST_CHECK_MESSAGE(c.pass, c.name + ": " + c.detail);
+  BOOST_TEST(r.pass);
+}
+
+// "Fail the way the paper says — slip first, then fall" (Sec. 4.2.4), from ground truth.
+void expect_slip_then_fall(const harness::RunResult& r) {
+  const harness::JudgeReport& g = r.judge;
+  BOOST_TEST(!r.pass);
+  BOOST_TEST(g.first_slip_violation_s >= 0.0);
+  BOOST_TEST(g.fell);
+  BOOST_TEST(g.first_slip_violation_s <= g.fall_time_s);
+}
+
+harness::RunOptions groove(double angle_deg = 50.0, double distance_m = 2.5) {
+  harness::RunOptions o;
+  o.terrain = harness::TerrainKind::kGroove;
+  o.angle_deg = angle_deg;
+  o.distance_m = distance_m;
+  return o;
+}
+
+}  // namespace
+
+// 50° groove, 2.5 m, one seed per ctest; each seed perturbs the truth within what a real robot carries.
+BOOST_AUTO_TEST_CASE(groove_50_seeded_truth_perturbations) {
+  if (scenario() != "groove50") return;
+  const std::uint64_t seed = seed_from_env();
+  std::mt19937_64 rng(seed * 7919 + 17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  harness::RunOptions o = groove();
+  o.seed = seed;
+  o.truth.mass_scale = 1.0 + 0.05 * u(rng);
+  o.truth.com_offset_B = harness::Vec3(0.01 * u(rng), 0.01 * u(rng), 0.0);
+  o.mu_sim = 1.0 + 0.2 * u(rng);
+  o.truth.torque_lag_s = 0.006 + 0.004 * u(rng);
+  o.truth.sensor_delay_s = 1e-3 * static_cast<double>(std::uniform_int_distribution<int>(0, 2)(rng));
+  o.sensor_noise = true;
+  expect_pass(run(o, "groove50-seed" + std::to_string(seed)));
+}
+
+// Baselines (Sec. 4.2.4): positive controls first, then each fails at 50°: slip first, then fall.
+BOOST_AUTO_TEST_CASE(baselines) {
+  const std::string s = scenario();
+  if (s.rfind("baseline-", 0) != 0) return;
+  const std::string variant = s.substr(9, s.find(':') == std::string::npos ? std::string::npos : s.find(':') - 9);
+  harness::RunOptions flat;
+  flat.terrain = harness::TerrainKind::kFlat;
+  flat.variant = variant;
+  flat.distance_m = 0.0;
+  flat.max_time_s = 20.0;
+  const harness::RunResult stand = run(flat, "baseline-" + variant + "-flat-stand");
+  for (const harness::Criterion& c : stand.judge.criteria) BOOST_CHECK_MESSAGE(c.pass, c.name + ": " + c.detail);
+  if (variant == "flat-normals") {  // equals our controller on flat ground
+    flat.distance_m = 2.0;
+    flat.max_time_s = 0.0;
+    expect_pass(run(flat, "baseline-flat-normals-flat-walk"));
+  }
+  harness::RunOptions o = groove();
+  o.variant = variant;
+  expect_slip_then_fall(run(o, "baseline-" + variant + "-groove50"));
+}
+
+// 60° groove: walks with the torque limits off (the paper's simulation); with the limits on, reported honestly
+// (cost-only torque handling, then torque limits as hard QP rows); 50° with the lever model.
+BOOST_AUTO_TEST_CASE(groove_60_and_torque_limits) {
+  const std::string s = scenario();
+  if (s == "groove60-limits-off") {
+    harness::RunOptions o = groove(60.0);
+    o.torque_limits = harness::TorqueLimitMode::kOff;
+    expect_pass(run(o, s));
+  } else if (s == "groove60-limits-on") {
+    harness::RunOptions o = groove(60.0);
+    o.torque_rows = false;
+    const harness::RunResult cost_only = run(o, s + "-cost-only");
+    o.torque_rows = true;
+    const harness::RunResult hard_rows = run(o, s + "-hard-rows");
+    // Reported, not asserted: which of the two walks is the result the report states.
+    BOOST_TEST_MESSAGE("60 deg, limits on: cost-only pass " << cost_only.pass << ", hard rows pass " << hard_rows.pass);
+  } else if (s == "groove50-lever") {
+    harness::RunOptions o = groove();
+    o.torque_limits = harness::TorqueLimitMode::kLever;
+    const harness::RunResult r = run(o, s);
+    BOOST_TEST_MESSAGE("50 deg with the lever model: pass " << r.pass);
+  }
+}
+
+// A single 50° slope with μ = 1: no static stand exists (Sec. 2). The controller must see it from the wrench
+// residual (not the QP status) and go to a defined safe behaviour.
+BOOST_AUTO_TEST_CASE(single_slope_50_is_detected) {
+  if (scenario() != "slope50") return;
+  harness::RunOptions o;
+  o.terrain = harness::TerrainKind::kSlope;
+  o.angle_deg = 50.0;
+  o.mu_ctrl = 1.0;
+  o.mu_sim = 1.0;
+  o.distance_m = 0.0;
+  o.max_time_s = 10.0;
+  const harness::RunResult r = run(o, "slope50");
+  const harness::JudgeReport& g = r.judge;
+  constexpr int kWrenchResidualBit = 7;  // SW_FAULT_WRENCH_RESIDUAL
+  BOOST_TEST(g.fault_ticks[kWrenchResidualBit] > 0);
+  BOOST_TEST((g.status_degraded > 0 || g.safe_stop));
+  BOOST_TEST(!r.pass);
+}
+
+// Flat ground 2 m, and a 15° slope uphill in the walking direction (base kept horizontal) 2 m.
+BOOST_AUTO_TEST_CASE(flat_and_uphill) {
+  const std::string s = scenario();
+  if (s == "flat2") {
+    harness::RunOptions o;
+    o.terrain = harness::TerrainKind::kFlat;
+    o.distance_m = 2.0;
+    expect_pass(run(o, s));
+  } else if (s == "uphill15") {
+    harness::RunOptions o;
+    o.terrain = harness::TerrainKind::kSlopeUp;
+    o.angle_deg = 15.0;
+    o.distance_m = 2.0;
+    expect_pass(run(o, s));
+  }
+}
+
+// Slope-estimate error: the controller's normals rotated 18° about the groove axis, both signs, at 50°.
+BOOST_AUTO_TEST_CASE(normal_error_18_degrees) {
+  const std::string s = scenario();
+  if (s != "normal-error+18" && s != "normal-error-18") return;
+  harness::RunOptions o = groove();
+  o.normal_error_deg = s == "normal-error+18" ? 18.0 : -18.0;
+  o.normal_error_mode = harness::NormalErrorMode::kSteeper;
+  expect_pass(run(o, s));
+}

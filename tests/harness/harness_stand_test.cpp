@@ -1,0 +1,105 @@
+// Closed-loop stands through the C ABI (harness::run_walk): the controller holds HyQ in the 50° groove (controller
+// μ 0.5, wall μ 1.0, torque limits and sensor noise on) and on flat ground for 5 s, and the ground-truth judge
+// passes every stand criterion. A walk request that the controller refuses (SW_ERR_NOT_READY before the gait is
+// composed in) is tolerated: the robot stands, and the distance criterion then fails, as it must.
+#define BOOST_TEST_MODULE harness_stand
+#define BOOST_TEST_DYN_LINK
+#include <boost/test/unit_test.hpp>
+
+#include <steepwalk/harness/run.hpp>
+
+#include <cstdio>
+
+namespace harness = steepwalk::harness;
+
+namespace {
+
+harness::RunResult stand(harness::TerrainKind terrain, double seconds, std::uint64_t seed, double distance = 0.0) {
+  harness::RunOptions o;
+  o.terrain = terrain;
+  o.angle_deg = 50.0;
+  o.distance_m = distance;
+  o.max_time_s = seconds;
+  o.seed = seed;
+  const harness::RunResult r = harness::run_walk(o);
+  const harness::JudgeReport& g = r.judge;
+  std::printf("%s %.0f s seed %llu: pass %d end %s slip %.5f m drop %.5f m roll %.3f pitch %.3f deg ok %.5f "
+              "cone %.1f N (des %.1f N) feedback %.3f qp iters %.2f/%d kkt %.2e tick p50 %.1f us rtf %.1f\n",
+              harness::terrain_name(terrain), seconds, static_cast<unsigned long long>(seed), r.pass ? 1 : 0,
+              r.end_reason.c_str(), g.max_stance_slip_m, g.max_base_drop_m, g.max_abs_roll_deg, g.max_abs_pitch_deg,
+              g.ok_fraction, g.min_cone_margin_N, g.min_cone_margin_des_N, g.feedback_ratio, g.qp_iterations_mean,
+              g.qp_iterations_max, g.qp_kkt_max, g.tick_time.p50_us, r.realtime_factor);
+  for (const harness::Criterion& c : g.criteria)
+    if (!c.pass) std::printf("  failed %s: %g %s %g (%s)\n", c.name.c_str(), c.value, c.relation.c_str(), c.threshold,
+                             c.detail.c_str());
+  return r;
+}
+
+void expect_stand_holds(const harness::RunResult& r, double seconds) {
+  const harness::JudgeReport& g = r.judge;
+  BOOST_TEST(r.pass);
+  BOOST_TEST(r.end_reason == "max_time");
+  BOOST_TEST(r.sim_s == seconds, boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(g.ticks >= static_cast<long>(seconds * 1000.0) - 1);
+  BOOST_TEST(!g.fell);
+  BOOST_TEST(g.max_stance_slip_m < 0.005);  // a stand should not creep: well inside the walk's 2 cm
+  BOOST_TEST(std::abs(g.distance_m) < 0.01);
+  BOOST_TEST(g.max_base_drop_m < 0.02);
+  BOOST_TEST(!g.link_contact);
+  BOOST_TEST(!g.safe_stop);
+  BOOST_TEST(g.qp_uncertified == 0);
+  BOOST_TEST(g.min_cone_margin_N > 0.0);  // simulated forces strictly inside the true cone
+  for (int k = 0; k < 4; ++k) BOOST_TEST(g.stances_per_foot[k] == 1);  // no foot ever lost contact
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(stands_5_s_in_the_50_degree_groove_through_the_abi) {
+  for (const std::uint64_t seed : {1ull, 2ull}) {
+    BOOST_TEST_CONTEXT("seed " << seed) { expect_stand_holds(stand(harness::TerrainKind::kGroove, 5.0, seed), 5.0); }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(stands_5_s_on_flat_ground_through_the_abi) {
+  expect_stand_holds(stand(harness::TerrainKind::kFlat, 5.0, 3), 5.0);
+}
+
+BOOST_AUTO_TEST_CASE(a_refused_walk_stands_and_fails_the_distance_criterion) {
+  const harness::RunResult r = stand(harness::TerrainKind::kGroove, 3.0, 4, 0.5);
+  if (r.walk_status == SW_OK) {
+    // The gait is composed in: the walk has started; nothing to check about the refusal.
+    BOOST_TEST_MESSAGE("sw_walk accepted: the controller has a gait");
+    return;
+  }
+  BOOST_TEST(r.walk_status == SW_ERR_NOT_READY);
+  BOOST_TEST(!r.pass);
+  bool distance_failed = false;
+  for (const harness::Criterion& c : r.judge.criteria)
+    if (c.name == "distance") distance_failed = !c.pass;
+  BOOST_TEST(distance_failed);
+  BOOST_TEST(!r.judge.fell);
+}
+
+BOOST_AUTO_TEST_CASE(invalid_options_are_rejected_naming_the_value) {
+  harness::RunOptions o;
+  o.angle_deg = 75.0;
+  BOOST_CHECK_EXCEPTION(harness::run_walk(o), std::invalid_argument, [](const std::invalid_argument& e) {
+    return std::string(e.what()).find("angle_deg") != std::string::npos;
+  });
+  o = harness::RunOptions{};
+  o.variant = "fast";
+  BOOST_CHECK_EXCEPTION(harness::run_walk(o), std::invalid_argument, [](const std::invalid_argument& e) {
+    return std::string(e.what()).find("fast") != std::string::npos;
+  });
+}
+
+BOOST_AUTO_TEST_CASE(a_controller_that_cannot_be_created_is_a_failed_run) {
+  harness::RunOptions o;
+  o.distance_m = 0.0;
+  o.max_time_s = 1.0;
+  o.controller_yaml = "no_such_key: 1\n";
+  const harness::RunResult r = harness::run_walk(o);
+  BOOST_TEST(r.end_reason == "create_failed");
+  BOOST_TEST(!r.pass);
+  BOOST_TEST(r.controller_error.find("no_such_key") != std::string::npos);
+}
