@@ -584,6 +584,7 @@ struct Outcome {
   VectorXd x, y, z;
   double objective = 0.0;
   bool warm_started = false;
+  double primal_scale = 1.0;  // 1 + max(‖Cx‖∞, ‖x‖∞): the certificate's primal scale at x
 };
 
 const char* name_of(qp::Status s) { return qp::status_name(s); }
@@ -630,6 +631,10 @@ Outcome solve_and_check(SolverT& solver, const qp::ProblemView& p, const Facts& 
                   p.n(), p.m());
   }
   SW_FUZZ_CHECK(std::isfinite(r.objective), "%s: objective %g not finite", label, r.objective);
+  if (!f.size_invalid && o.x.size() == p.n()) {
+    const double cx = p.m() > 0 ? (p.C * o.x).lpNorm<Eigen::Infinity>() : 0.0;
+    o.primal_scale = 1.0 + std::max(cx, o.x.lpNorm<Eigen::Infinity>());
+  }
   const auto active = solver.active_set();
   SW_FUZZ_CHECK(active.size() <= static_cast<std::size_t>(solver.max_n()), "%s: %zu active > max_n", label,
                 active.size());
@@ -677,7 +682,8 @@ Outcome solve_and_check(SolverT& solver, const qp::ProblemView& p, const Facts& 
 
 // Two answers to the same problem: statuses that cannot both be right are an error, and for well-conditioned
 // strictly convex problems two certified answers must be the same point (the optimum is unique; an ε-KKT point lies
-// within about √(ε·cond)·(1 + ‖x‖) of it).
+// within about √(ε·cond)·P of it, where P = 1 + max(‖Cx‖, ‖x‖) is the certificate's primal scale: a row with huge
+// entries makes P ≫ 1 + ‖x‖, and the certificate then admits violations of the other rows of ε·P, absolute).
 void check_consistent(const Outcome& a, const Outcome& b, const Facts& f, double tol, const char* label) {
   using qp::Status;
   const auto deterministic = [](Status s) { return s == Status::kInvalidInput || s == Status::kNonConvex; };
@@ -694,7 +700,7 @@ void check_consistent(const Outcome& a, const Outcome& b, const Facts& f, double
   if (a.status == Status::kSolved && b.status == Status::kSolved && f.clearly_pd()) {
     const double cond = f.max_abs_eig / f.min_eig;
     if (cond <= 1e4) {
-      const double scale = 1.0 + std::max(a.x.lpNorm<Eigen::Infinity>(), b.x.lpNorm<Eigen::Infinity>());
+      const double scale = std::max(a.primal_scale, b.primal_scale);
       const double diff = (a.x - b.x).lpNorm<Eigen::Infinity>();
       SW_FUZZ_CHECK(diff <= 10.0 * std::sqrt(tol * cond) * scale,
                     "%s: two certified optima differ by %g (scale %g, cond %g)", label, diff, scale, cond);

@@ -740,6 +740,15 @@ requirements:
     source: "Issue 4 'Integration' and 'Checks against physics: Integrator'"
     verification: "test: free fall of HyQ for N = 1, 2, 4, 8"
     tests: [sim_integrator]
+  - id: SW-SIM-012
+    statement: >-
+      The simulator's default is one 1 ms semi-implicit Euler step per control period, inside the contact model's
+      stability bound h < 1.36 ms (h²ω² + 2hc < 4 for the lightest contact mass, 0.25 kg); the friction, drop and
+      stand checks pass at h = 1 ms and 0.5 ms, and the 50° groove walk passes at 1 and at 2 substeps with true
+      travel less than 2 cm apart.
+    source: "Issue 4 'Integration' (the substep count's effect shown in a test) and 'Performance' (the trade-off)"
+    verification: "test: sim_contact at both steps; sim_stand at 1, 2, 4 substeps; the acceptance walk at 1 and 2"
+    tests: [sim_contact, sim_stand, harness_accept_groove50-substeps]
   - id: SW-SIM-011
     statement: >-
       For a free-floating HyQ moving its joints (gravity, damping, limits, contacts off, zero torque, non-zero initial
@@ -810,7 +819,7 @@ requirements:
       In a 50° groove with μ = 1 the PD-held robot stands with every foot on its wall without slipping (< 1 mm;
       measured 9e-5 m at 1, 2 and 4 substeps).
     source: "Issue 4 'Checks against physics' (stiff-PD stand)"
-    verification: "test: sim::run_pd_stand, 20 s at the default 2 substeps, 10 s at 1 and 4"
+    verification: "test: sim::run_pd_stand, 20 s at the default 1 substep, 10 s at 2 and 4"
     tests: [sim_stand]
   - id: SW-SIM-042
     statement: >-
@@ -1669,8 +1678,9 @@ requirements:
 
   # Requirements for the fuzz targets (helper "fuzz"; IDs SW-FUZZ-001 … SW-FUZZ-099). Issue 3 §5 ("Start fuzz/").
   # The lead merges this draft into spec/requirements.yaml. How to run and read the targets: docs/fuzzing.md.
-  # Every requirement is checked twice: by libFuzzer (scripts/fuzz, clang + ASan/UBSan, bounded time) and by the
-  # replay ctests below, which feed the checked-in seed corpus through the same invariant code compiled with g++.
+  # Every requirement is checked twice: by libFuzzer (scripts/fuzz, clang + ASan/UBSan; scripts/test, and so CI, runs
+  # both targets with a fixed seed and a fixed input count: fuzz_qp 3 000, fuzz_abi 400) and by the replay ctests
+  # below, which feed the checked-in seed corpus through the same invariant code compiled with g++.
   - id: SW-FUZZ-001
     statement: >-
       For any QP decoded from bytes (n ≤ 12, m ≤ 20; H PD, PSD, low rank, indefinite, asymmetric or ill-conditioned;
@@ -1824,10 +1834,127 @@ requirements:
       Acceptance (issue 5 §3), judged from the simulator's ground truth with the controller driven only through the
       C ABI: HyQ walks 2.5 m in the 50° groove (controller μ 0.5, wall μ 1.0, 150 N m limits, sensor noise, torque
       limits as QP rows) with truth perturbations (mass ±5 %, CoM ±1 cm, wall μ 0.8–1.2, torque lag 2–10 ms, 0–2 ms
-      sensor delay) for seeds 1, 2, 3, 4, 6, 7, 10 (seeds 5, 8, 9 fall: open, issue 5); flat ground 2 m; the 50° walk
+      sensor delay) for seeds 1–10 (SW-HARN-100); flat ground 2 m; the 50° walk
       with the lever torque model; the three baselines stand on flat ground (positive controls), baseline (2) walks
       2 m there, and at 50° each slips first and then falls; the 60° groove with limits on is reported for both torque
       handlings.
     source: "issue 5 §3"
     verification: "test: ctest -L acceptance (Release)"
-    tests: [harness_accept_flat2, harness_accept_groove50_seed1, harness_accept_groove50_seed2, harness_accept_groove50_seed3, harness_accept_groove50_seed4, harness_accept_groove50_seed6, harness_accept_groove50_seed7, harness_accept_groove50_seed10, harness_accept_groove50-lever, harness_accept_groove60-limits-on, harness_accept_baseline-high-gain-pd, harness_accept_baseline-flat-normals, harness_accept_baseline-gravity-comp]
+    tests: [harness_accept_flat2, harness_accept_groove50_seed1, harness_accept_groove50_seed2, harness_accept_groove50_seed3, harness_accept_groove50_seed4, harness_accept_groove50_seed5, harness_accept_groove50_seed6, harness_accept_groove50_seed7, harness_accept_groove50_seed8, harness_accept_groove50_seed9, harness_accept_groove50_seed10, harness_accept_groove50-lever, harness_accept_groove60-limits-on, harness_accept_baseline-high-gain-pd, harness_accept_baseline-flat-normals, harness_accept_baseline-gravity-comp]
+
+  # Requirements of helper "walk3" (issue 5 §3: the failing groove acceptance scenarios), to be merged into
+  # spec/requirements.yaml by the lead.
+  - id: SW-GAIT-100
+    statement: >-
+      The swing-leg joint law scales its feedback by the leg's joint-space inertia, τ_pd = M(q)[ω²(q_ref − q) +
+      2ζω(q̇_ref − q̇)] (ControllerConfig swing_gains = inertia_scaled, swing_bandwidth_rad_s ω = 25 rad/s,
+      swing_damping_ratio ζ = 1 by default), with M(q) of the leg's three links computed from the model; the paper's
+      K_sw, D_sw on every joint (Table 1) stays selectable (swing_gains = joint_pd). Bad values are rejected at
+      configuration time naming the key.
+    source: >-
+      Paper eq. 10 and Table 1 (K_sw = 300, D_sw = 6); issue 5 §3 (robust to actuator lag 2–10 ms and 0–2 ms sensor
+      delay). Rationale: K_sw, D_sw on HyQ's shin (0.026 kg m² about KFE) make a ≈ 107 rad/s knee loop whose damping
+      term crosses over at ≈ 230 rad/s, far beyond a 10 ms torque lag's bandwidth (docs/gait.md, "Swing-leg control").
+    verification: >-
+      test: control_swing checks M(q) against the simulator's independent CRBA (50 random poses × 4 legs, relative
+      error < 1e-9), both laws' torques through the controller, configuration keys and messages, no allocation.
+    tests: [control_swing]
+  - id: SW-GAIT-101
+    statement: >-
+      The swing-leg torque includes the leg's inverse dynamics along its path as feed-forward, τ_ff = g(q) + M(q) q̈_ref
+      (swing_feedforward, on by default); the gait supplies q̈_ref = J⁻¹(R_WBᵀ p̈_W − J̇ q̇_ref) from the swing spline's
+      acceleration (ControlInput::qdd_swing_ref, zero on stance legs and during the search).
+    source: "Paper Sec. 3.3 (minimum-jerk swing path), eq. 10; issue 5 §3"
+    verification: >-
+      test: control_swing swing_laws_through_the_controller (τ_ff = g + M q̈_ref with and without the flag); gait_unit
+      swing_acceleration_reference_is_the_rate_derivative (q̈_ref against central differences of q̇_ref, ≤ 2 % of peak)
+    tests: [control_swing, gait_unit]
+  - id: SW-GAIT-102
+    statement: >-
+      With the default swing law, the swing-leg loop (M(q) at the stand pose, first-order torque lag T, sensor delay d,
+      1 kHz control) converges for every T ∈ {2, 5, 7.8, 10, 12} ms and d ∈ {0 … 3} ms, where the paper's K_sw = 300,
+      D_sw = 6 diverge at T = 10 ms, d = 2 ms.
+    source: "issue 5 §3 truth perturbations (torque lag 2–10 ms, sensor delay 0–2 ms); the seeds 5, 8, 9 failure"
+    verification: "analysis (as a test): control_swing swing_loop_is_stable_under_actuator_lag"
+    tests: [control_swing]
+  - id: SW-GAIT-103
+    statement: >-
+      Bumpless stance entry: when a leg enters stance, the offset between its foot and the Sec. 3.1 stance reference is
+      latched and faded out with a minimum-jerk blend over stance_entry_blend_s (2.5 s = t_load by default; 0 = off),
+      so the just-touched, unloaded foot has no PD error and is not dragged along the surface by a CoM tracking error;
+      after the blend the reference is the plain Sec. 3.1 one.
+    source: >-
+      Paper Sec. 3.1–3.2 (stance references, load phase); issue 5 §1 (no torque jumps at touchdown). Rationale: with a
+      5 % mass error the CoM settles ≈ 6 mm off its desired height against K_pcom,z = 500 N/m, which pulled each new
+      stance foot up (or pushed it down) its wall by that much, step after step (seed 5 climbed 15 cm in 300 s, seed 8
+      sank 5 cm and then saturated LF HAA).
+    verification: "test: control_swing stance_entry_starts_at_the_foot (entry error < 1e-9 rad with the blend, > 0.01 rad without)"
+    tests: [control_swing]
+  - id: SW-GAIT-104
+    statement: >-
+      With torque_limit_constraints, the GRF QP's torque rows bound |τ_ff,i| by torque_limit_row_fraction (0.9 by
+      default) of τ_max(q), leaving headroom for the joint feedback and the actuator's lag before the output clamp.
+    source: "Paper Sec. 5.3 (torque limits); issue 5 §3 (seed 8: LF HAA held at the 150 N m clamp by the rows alone)"
+    verification: "test: control_wbc torque_limit_rows_bind_only_when_needed (|τ_ff| ≤ 0.9 τ_max when the rows bind)"
+    tests: [control_wbc]
+  - id: SW-HARN-100
+    statement: >-
+      Acceptance: the 50° groove walk of 2.5 m passes every criterion of issue 5 §3 for each of the seeds 1–10, each
+      seed perturbing the truth (mass ±5 %, CoM ±1 cm, wall μ 0.8–1.2, torque lag 2–10 ms, 0–2 ms sensor delay, noise).
+    source: "issue 5 §3"
+    verification: "test: ctest -L acceptance (Release), harness_accept_groove50_seed1 … seed10"
+    tests: [harness_accept_groove50_seed1, harness_accept_groove50_seed2, harness_accept_groove50_seed3,
+            harness_accept_groove50_seed4, harness_accept_groove50_seed5, harness_accept_groove50_seed6,
+            harness_accept_groove50_seed7, harness_accept_groove50_seed8, harness_accept_groove50_seed9,
+            harness_accept_groove50_seed10]
+  - id: SW-HARN-101
+    statement: >-
+      Acceptance: on a single 50° slope with μ = 1 (no static stand exists, Sec. 2) the robot starts where it is held,
+      in the stand with the least base tilt the legs allow (1/100 steps of the plane's tilt: 29°, inside the
+      controller's 30° attitude bound), and the controller detects from the wrench residual (not the QP status) that
+      it cannot hold the robot: SW_FAULT_WRENCH_RESIDUAL ticks, degraded status or a safe stop, and a failed verdict.
+      A fall is judged there as a tilt beyond 50° (start + 20°).
+    source: "issue 5 §3 (single 50° slope); paper Sec. 2, Remark 4"
+    verification: "test: ctest -L acceptance, harness_accept_slope50"
+    tests: [harness_accept_slope50]
+
+  # Requirements from helper "qp3" (degenerate vertices, iteration limit, warm-start robustness, fast-path cost;
+  # IDs SW-QP-100 … SW-QP-119). To be merged into spec/requirements.yaml by the lead.
+  - id: SW-QP-100
+    statement: >-
+      A strictly convex QP whose optimum is a degenerate vertex (more constraints active than the face can carry:
+      rows that are linear combinations of other active rows, duplicated or negated rows, bounds that pin a variable
+      with lo = hi, equality rows repeated by bounds, active rows with zero multiplier) is solved and certified
+      (kkt <= 1e-9) by every instantiation (dynamic, <12,20> and <9,15>, with and without the fast path), cold and
+      warm, at the known optimum; this includes the GRF problem with f_min = f_max = 0 on every foot.
+    source: >-
+      Issue 2 (solver correctness); fuzz finding grf_all_fmax_zero_nonfinite_x (the gait ramps f_max and f_min to
+      zero on an unloading leg, paper Sec. 3.2). A dependent violated constraint whose value on the face, sum r_i b_i,
+      satisfies it is round-off at a degenerate vertex and is set aside without stepping (src/qp/solver.cpp).
+    verification: >-
+      test: RapidCheck properties on constructed degenerate optima and on unloaded GRF problems, plus the decoded
+      fuzz finding (tests/qp/data/grf_all_fmax_zero_degenerate.qp); the fuzz input is in the replay corpus.
+    tests: [qp_solver_degenerate, fuzz_qp_regression]
+  - id: SW-QP-101
+    statement: >-
+      Settings::max_iterations is a hard limit: no solve (fast path or general path, any status) reports more
+      active-set iterations (additions + drops, the start face included) than the limit; max-iterations is reported
+      only with iterations equal to the limit.
+    source: Issue 2 (real-time bound on the solve); report "3 allowed, more used".
+    verification: "test: RapidCheck property with limits 1-12 on degenerate and GRF problems, and a unit case with 4 equalities and a limit of 3."
+    tests: [qp_solver_degenerate]
+  - id: SW-QP-102
+    statement: >-
+      No status carries a non-finite x, y or z: every published vector is finite (a non-finite entry from an
+      overflow is replaced by 0 and the certificate judges what is left).
+    source: SW-FUZZ-006; fuzz finding grf_all_fmax_zero_nonfinite_x (non-finite x with max-iterations).
+    verification: "test: the degenerate properties assert finite outputs for every status; the fuzz target checks it on every solve."
+    tests: [qp_solver_degenerate, fuzz_qp_regression]
+  - id: SW-QP-103
+    statement: >-
+      A warm-started solve does not answer worse than a cold one: when the warm start ends uncertified, unbounded
+      or at the iteration limit, the problem is solved again cold (a verified Farkas certificate is kept), so that a
+      problem a cold start certifies is certified warm as well.
+    source: solver.hpp ("the answer equals a cold start's"); fuzz findings illcond_warm_face_retry_cold and semidefinite_warm_ray_retry_cold (fuzz/corpus/fuzz_qp/).
+    verification: "test: the fuzz replay corpus holds both inputs; the fuzz target asserts that cold solved implies warm solved."
+    tests: [fuzz_qp_regression]

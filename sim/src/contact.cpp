@@ -143,8 +143,8 @@ Vec3 ContactModel::sphere_force_W(int k) const noexcept {
 }
 
 void contact_euler_step(Dynamics& dyn, ContactModel& contacts, State& s, const JointVec& tau,
-                        std::span<const ExternalForce> extra, double h) noexcept {
-  dyn.kinematics(s);
+                        std::span<const ExternalForce> extra, double h, bool kinematics_current) noexcept {
+  if (!kinematics_current) dyn.kinematics(s);
   const std::span<const ExternalForce> fc = contacts.compute(dyn, h);
   std::array<ExternalForce, kMaxContactSlots + kMaxExtraForces> all;
   std::size_t n = 0;

@@ -47,6 +47,25 @@ void validate_body(int i, const TreeBody& b) {
     fail(name + ": inertia_com must be positive definite, eigenvalues " + str(eig.eigenvalues()));
 }
 
+// R_parent_joint · Rot(axis, q). For a joint about a coordinate axis e_k (all of HyQ's: z) only two columns of
+// R_parent_joint mix; any other unit axis takes Rodrigues' formula R = 1 + s a× + (1 − c) a×².
+Mat3 joint_rotation(const Mat3& R_pj, const Vec3& axis, int axis_k, double q) noexcept {
+  const double c = std::cos(q);
+  const double sn = std::sin(q);
+  if (axis_k >= 0) {
+    const int k1 = (axis_k + 1) % 3;
+    const int k2 = (axis_k + 2) % 3;
+    Mat3 R;
+    R.col(axis_k) = R_pj.col(axis_k);
+    R.col(k1) = c * R_pj.col(k1) + sn * R_pj.col(k2);
+    R.col(k2) = c * R_pj.col(k2) - sn * R_pj.col(k1);
+    return R;
+  }
+  const Mat3 ax = skew(axis);
+  const Mat3 rot = Mat3::Identity() + sn * ax + (1.0 - c) * Mat3(ax.lazyProduct(ax));
+  return R_pj.lazyProduct(rot);
+}
+
 }  // namespace
 
 MultibodyTree::MultibodyTree(std::span<const TreeBody> bodies, std::span<const JointProperties> joints) {
@@ -118,7 +137,11 @@ Dynamics::Dynamics(const MultibodyTree& tree, const DynamicsOptions& options) : 
   for (int i = 1; i < tree_.num_bodies(); ++i) {
     S_[i].head<3>() = tree_.body(i).axis;
     S_[i].tail<3>().setZero();
+    axis_k_[i] = -1;
+    for (int k = 0; k < 3; ++k)
+      if (tree_.body(i).axis == Vec3::Unit(k)) axis_k_[i] = k;
   }
+  axis_k_[0] = -1;
 }
 
 void Dynamics::set_options(const DynamicsOptions& o) {
@@ -141,14 +164,19 @@ void Dynamics::forward_pass(const State& s) noexcept {
   for (int i = 1; i < nb; ++i) {
     const TreeBody& b = tree_.body(i);
     const int lam = b.parent;
-    const Mat3 R_pi = b.R_parent_joint * Eigen::AngleAxisd(s.q[i - 1], b.axis).toRotationMatrix();
+    const double qd = s.u[5 + i];
+    const Mat3 R_pi = joint_rotation(b.R_parent_joint, b.axis, axis_k_[i], s.q[i - 1]);
     X_[i].E = R_pi.transpose();
     X_[i].r = b.p_parent_joint;
-    R_W_[i] = R_W_[lam] * R_pi;
+    R_W_[i] = R_W_[lam].lazyProduct(R_pi);
     p_W_[i] = p_W_[lam] + R_W_[lam] * b.p_parent_joint;
-    const Vec6 vJ = S_[i] * s.u[5 + i];
-    v_[i] = X_[i].apply_motion(v_[lam]) + vJ;
-    c_[i] = cross_motion(v_[i], vJ);
+    // v_i = X_i v_λ + S_i q̇_i and c_i = v_i ×m S_i q̇_i (RBDA Table 7.1); S_i = [axis; 0].
+    Vec6& v = v_[i];
+    v = X_[i].apply_motion(v_[lam]);
+    const Vec3 w_joint = qd * b.axis;
+    v.head<3>() += w_joint;
+    c_[i].head<3>() = v.head<3>().cross(w_joint);
+    c_[i].tail<3>() = v.tail<3>().cross(w_joint);
   }
 }
 
@@ -184,11 +212,19 @@ void Dynamics::aba_passes(const State& s, const GenVector& tau_gen, std::span<co
     pA_[i] = cross_force(v_[i], I * v_[i]) - fx[i];
   }
   for (int i = nb - 1; i >= 1; --i) {
-    U_[i] = IA_[i] * S_[i];
-    D_[i] = S_[i].dot(U_[i]);
-    uu_[i] = tau_gen[5 + i] - S_[i].dot(pA_[i]);
-    const Mat6 Ia = IA_[i] - U_[i] * U_[i].transpose() / D_[i];
-    const Vec6 pa = pA_[i] + Ia * c_[i] + U_[i] * (uu_[i] / D_[i]);
+    const int k = axis_k_[i];
+    if (k >= 0) {  // S_i = e_k: U_i is a column of IA_i, D_i a diagonal entry
+      U_[i] = IA_[i].col(k);
+      D_[i] = IA_[i](k, k);
+      uu_[i] = tau_gen[5 + i] - pA_[i][k];
+    } else {
+      U_[i] = IA_[i].leftCols<3>() * S_[i].head<3>();
+      D_[i] = S_[i].head<3>().dot(U_[i].head<3>());
+      uu_[i] = tau_gen[5 + i] - S_[i].head<3>().dot(pA_[i].head<3>());
+    }
+    const double inv_d = 1.0 / D_[i];
+    const Mat6 Ia = IA_[i] - (inv_d * U_[i]) * U_[i].transpose();
+    const Vec6 pa = pA_[i] + Ia.lazyProduct(c_[i]) + U_[i] * (uu_[i] * inv_d);
     const int lam = tree_.body(i).parent;
     IA_[lam] += X_[i].transform_inertia_to_parent(Ia);
     pA_[lam] += X_[i].apply_transpose_force(pa);

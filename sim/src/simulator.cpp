@@ -201,7 +201,9 @@ sw_sensors Simulator::step(const model::JointVector& tau_cmd) noexcept {
     tau_applied_ += alpha * (tau_target - tau_applied_);
     tau = tau_applied_;
     const Vec6 u_before = state_.u.head<6>();
-    contact_euler_step(dyn_, contacts_, state_, tau, {}, h);
+    // dyn_ always holds the kinematics of state_ between periods (reset() and the end of step() make them), so
+    // the first substep reuses them.
+    contact_euler_step(dyn_, contacts_, state_, tau, {}, h, k == 0);
     if (k == n - 1) udot_last = (state_.u.head<6>() - u_before) / h;
   }
   time_ += options_.control_period_s;

@@ -41,6 +41,8 @@ Terrain Terrain::groove(double theta_rad, double length_m) {
   Terrain t;
   t.kind_ = Kind::kGroove;
   t.angle_ = theta_rad;
+  t.sin_angle_ = std::sin(theta_rad);
+  t.cos_angle_ = std::cos(theta_rad);
   t.length_ = length_m;
   return t;
 }
@@ -101,8 +103,8 @@ int Terrain::query(const Vec3& p, double margin, std::array<TerrainFeature, kMax
     }
     case Kind::kGroove: {
       if (std::abs(p.x()) > 0.5 * length_) break;
-      const double s = std::sin(angle_);
-      const double c = std::cos(angle_);
+      const double s = sin_angle_;
+      const double c = cos_angle_;
       if (angle_ == 0.0) {
         if (p.z() < margin) out[n++] = {0, p.z(), Vec3::UnitZ()};
         break;

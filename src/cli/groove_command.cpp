@@ -1,10 +1,12 @@
 // `steepwalk groove`: one closed-loop walk of the controller (through its C ABI) in the simulator, judged from
 // ground truth (sim/harness), with the CSV logs, summary.json and report.html in the output directory. Exit code
 // 0 on pass, 1 on fail, 2 on a usage error.
+#include "args.hpp"
 #include "command.hpp"
 
 #include <steepwalk/harness/run.hpp>
 
+#include <unistd.h>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +14,6 @@
 #include <filesystem>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 
 #ifndef STEEPWALK_SOURCE_DIR
 #error "STEEPWALK_SOURCE_DIR must be defined by the build (src/cli/CMakeLists.txt)"
@@ -39,6 +40,7 @@ const std::string_view kGrooveUsage =
     "  --noise on|off      sensor noise of issue 4 (default on)\n"
     "  --seed N            seed of the simulator's noise (default 1)\n"
     "  --distance M        forward travel to walk, m (default 2.5; 0 = stand)\n"
+    "  --substeps N        simulator integration substeps per 1 ms control period (default: the simulator's)\n"
     "  --variant V         wbc | high-gain-pd | flat-normals | gravity-comp (default wbc; Sec. 4.2.4 baselines)\n"
     "  --normal-error DEG  rotate the controller's normals about the groove axis (default 0)\n"
     "  --normal-error-mode steeper|roll\n"
@@ -57,20 +59,6 @@ const std::string_view kGrooveUsage =
     "exit status: 0 when the run passes, 1 when it fails (or the report cannot be made), 2 for a bad command line.\n";
 
 namespace {
-
-double parse_number(std::string_view option, std::string_view value) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-  if (ec != std::errc{} || end != value.data() + value.size() || !std::isfinite(v))
-    throw UsageError(std::string(option) + " expects a number, got '" + std::string(value) + "'");
-  return v;
-}
-
-bool parse_on_off(std::string_view option, std::string_view value) {
-  if (value == "on") return true;
-  if (value == "off") return false;
-  throw UsageError(std::string(option) + " expects on or off, got '" + std::string(value) + "'");
-}
 
 harness::Vec3 parse_vec3(std::string_view option, std::string_view value) {
   harness::Vec3 v;
@@ -137,8 +125,10 @@ class ProgressPrinter {
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (const char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
   }
   return q + "'";
 }
@@ -158,11 +148,16 @@ int run_groove_command(Args args) {
     };
     if (a == "--terrain") {
       const std::string_view v = value();
-      if (v == "flat") o.terrain = harness::TerrainKind::kFlat;
-      else if (v == "slope") o.terrain = harness::TerrainKind::kSlope;
-      else if (v == "slope-up") o.terrain = harness::TerrainKind::kSlopeUp;
-      else if (v == "groove") o.terrain = harness::TerrainKind::kGroove;
-      else throw UsageError("--terrain expects flat, slope, slope-up or groove, got '" + std::string(v) + "'");
+      if (v == "flat")
+        o.terrain = harness::TerrainKind::kFlat;
+      else if (v == "slope")
+        o.terrain = harness::TerrainKind::kSlope;
+      else if (v == "slope-up")
+        o.terrain = harness::TerrainKind::kSlopeUp;
+      else if (v == "groove")
+        o.terrain = harness::TerrainKind::kGroove;
+      else
+        throw UsageError("--terrain expects flat, slope, slope-up or groove, got '" + std::string(v) + "'");
     } else if (a == "--angle") {
       o.angle_deg = parse_number(a, value());
     } else if (a == "--mu-sim") {
@@ -171,15 +166,22 @@ int run_groove_command(Args args) {
       o.mu_ctrl = parse_number(a, value());
     } else if (a == "--torque-limits") {
       const std::string_view v = value();
-      if (v == "on") o.torque_limits = harness::TorqueLimitMode::kOn;
-      else if (v == "off") o.torque_limits = harness::TorqueLimitMode::kOff;
-      else if (v == "lever") o.torque_limits = harness::TorqueLimitMode::kLever;
-      else throw UsageError("--torque-limits expects on, off or lever, got '" + std::string(v) + "'");
+      if (v == "on")
+        o.torque_limits = harness::TorqueLimitMode::kOn;
+      else if (v == "off")
+        o.torque_limits = harness::TorqueLimitMode::kOff;
+      else if (v == "lever")
+        o.torque_limits = harness::TorqueLimitMode::kLever;
+      else
+        throw UsageError("--torque-limits expects on, off or lever, got '" + std::string(v) + "'");
     } else if (a == "--torque-handling") {
       const std::string_view v = value();
-      if (v == "rows") o.torque_rows = true;
-      else if (v == "cost") o.torque_rows = false;
-      else throw UsageError("--torque-handling expects rows or cost, got '" + std::string(v) + "'");
+      if (v == "rows")
+        o.torque_rows = true;
+      else if (v == "cost")
+        o.torque_rows = false;
+      else
+        throw UsageError("--torque-handling expects rows or cost, got '" + std::string(v) + "'");
     } else if (a == "--noise") {
       o.sensor_noise = parse_on_off(a, value());
     } else if (a == "--seed") {
@@ -191,6 +193,8 @@ int run_groove_command(Args args) {
       o.seed = seed;
     } else if (a == "--distance") {
       o.distance_m = parse_number(a, value());
+    } else if (a == "--substeps") {
+      o.substeps = static_cast<int>(parse_integer(a, value(), 1, 64));
     } else if (a == "--variant") {
       const std::string v(value());
       if (v != "wbc" && v != "high-gain-pd" && v != "flat-normals" && v != "gravity-comp")
@@ -200,9 +204,12 @@ int run_groove_command(Args args) {
       o.normal_error_deg = parse_number(a, value());
     } else if (a == "--normal-error-mode") {
       const std::string_view v = value();
-      if (v == "steeper") o.normal_error_mode = harness::NormalErrorMode::kSteeper;
-      else if (v == "roll") o.normal_error_mode = harness::NormalErrorMode::kRoll;
-      else throw UsageError("--normal-error-mode expects steeper or roll, got '" + std::string(v) + "'");
+      if (v == "steeper")
+        o.normal_error_mode = harness::NormalErrorMode::kSteeper;
+      else if (v == "roll")
+        o.normal_error_mode = harness::NormalErrorMode::kRoll;
+      else
+        throw UsageError("--normal-error-mode expects steeper or roll, got '" + std::string(v) + "'");
     } else if (a == "--max-time") {
       o.max_time_s = parse_number(a, value());
       if (!(o.max_time_s > 0.0)) throw UsageError("--max-time expects a positive number of seconds");
@@ -244,17 +251,18 @@ int run_groove_command(Args args) {
 
   const harness::JudgeReport& g = r.judge;
   if (!quiet) {
-    std::printf("groove: %s (%s)  distance %.3f m (estimated %.3f m, target %.2f m)  sim %.1f s  wall %.1f s  "
-                "%.1fx real time\n",
-                r.pass ? "PASS" : "FAIL", r.end_reason.c_str(), g.distance_m, r.distance_est_m, o.distance_m, r.sim_s,
-                r.wall_s, r.realtime_factor);
-    std::printf("groove: max stance slip %.4f m  fell %s  min cone margin %.1f N (desired %.1f N)  feedback ratio "
-                "%.3f\n",
-                g.max_stance_slip_m, g.fell ? "yes" : "no", g.min_cone_margin_N, g.min_cone_margin_des_N,
-                g.feedback_ratio);
+    std::printf(
+        "groove: %s (%s)  distance %.3f m (estimated %.3f m, target %.2f m)  sim %.1f s  wall %.1f s  "
+        "%.1fx real time\n",
+        r.pass ? "PASS" : "FAIL", r.end_reason.c_str(), g.distance_m, r.distance_est_m, o.distance_m, r.sim_s, r.wall_s,
+        r.realtime_factor);
+    std::printf(
+        "groove: max stance slip %.4f m  fell %s  min cone margin %.1f N (desired %.1f N)  feedback ratio "
+        "%.3f\n",
+        g.max_stance_slip_m, g.fell ? "yes" : "no", g.min_cone_margin_N, g.min_cone_margin_des_N, g.feedback_ratio);
     for (const harness::Criterion& c : g.criteria)
-      std::printf("  %-16s %-4s %.6g %s %.6g  %s\n", c.name.c_str(), c.pass ? "ok" : "FAIL", c.value, c.relation.c_str(),
-                  c.threshold, c.detail.c_str());
+      std::printf("  %-16s %-4s %.6g %s %.6g  %s\n", c.name.c_str(), c.pass ? "ok" : "FAIL", c.value,
+                  c.relation.c_str(), c.threshold, c.detail.c_str());
     if (!r.controller_error.empty()) std::printf("groove: controller: %s\n", r.controller_error.c_str());
     if (r.walk_status != SW_OK)
       std::printf("groove: sw_walk was not accepted (status %d): the robot stood for the whole run\n", r.walk_status);
@@ -265,7 +273,8 @@ int run_groove_command(Args args) {
                                    ? std::string(override_script)
                                    : std::string(STEEPWALK_SOURCE_DIR) + "/scripts/report/make_report.py";
     const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd = python + " " + shell_quote(script) + " " + shell_quote(o.output_dir) + (quiet ? " --quiet" : "");
+    const std::string cmd =
+        python + " " + shell_quote(script) + " " + shell_quote(o.output_dir) + (quiet ? " --quiet" : "");
     const int rc = std::system(cmd.c_str());
     if (rc != 0) {
       std::fprintf(stderr, "steepwalk groove: the report script failed (%s)\n", cmd.c_str());

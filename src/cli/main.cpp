@@ -19,8 +19,8 @@ namespace {
 const Command kCommands[] = {
     {"qp", "solve or benchmark the quadratic programs of a .qp file", kQpUsage, run_qp_command},
     {"sim", "run the simulator's stiff-PD stand on flat ground, a slope or the groove", kSimUsage, run_sim_command},
-    {"groove", "walk the groove (or flat ground, a slope) with the controller in the simulator, judged",
-     kGrooveUsage, run_groove_command},
+    {"groove", "walk the groove (or flat ground, a slope) with the controller in the simulator, judged", kGrooveUsage,
+     run_groove_command},
 };
 
 void print_main_usage(std::FILE* out) {

@@ -12,6 +12,7 @@
 // sends each problem to the smallest fixed-size GRF solver that holds it (GrfSolver3 = Solver<9, 15>, then
 // GrfSolver4 = Solver<12, 20>) and fails for anything larger. With --warm every problem starts from the active set
 // left by the previous problem in file order (for `fixed`: the previous problem given to the same solver).
+#include "args.hpp"
 #include "command.hpp"
 
 #include <steepwalk/qp/qp_file.hpp>
@@ -26,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,15 +76,6 @@ struct Options {
   bool timing = true;
 };
 
-long parse_positive(std::string_view option, std::string_view value) {
-  long v = 0;
-  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-  if (ec != std::errc{} || end != value.data() + value.size() || v <= 0) {
-    throw UsageError(std::string(option) + " expects a positive integer, got '" + std::string(value) + "'");
-  }
-  return v;
-}
-
 Options parse_options(Args args, bool bench) {
   Options o;
   bool have_file = false;
@@ -104,9 +97,9 @@ Options parse_options(Args args, bool bench) {
         throw UsageError("--solver expects 'dense' or 'fixed', got '" + std::string(v) + "'");
       }
     } else if (bench && a == "--reps") {
-      o.reps = parse_positive(a, value());
+      o.reps = parse_integer(a, value(), 1, std::numeric_limits<long>::max());
     } else if (bench && a == "--filter-n") {
-      o.filter_n = parse_positive(a, value());
+      o.filter_n = parse_integer(a, value(), 1, std::numeric_limits<long>::max());
     } else if (bench && a == "--no-timing") {
       o.timing = false;
     } else if (a.size() > 1 && a[0] == '-') {

@@ -1,5 +1,6 @@
 // `steepwalk sim`: runs the simulator's stiff-PD stand (issue 4) and prints one JSON object. No controller is
 // involved: the joints are held by a PD on the sensor readings (sim/include/steepwalk/sim/stand.hpp).
+#include "args.hpp"
 #include "command.hpp"
 
 #include <steepwalk/model/hyq_model.hpp>
@@ -7,6 +8,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <system_error>
 
@@ -27,32 +29,10 @@ const std::string_view kSimUsage =
     "  --pd-stand T   simulated seconds (required)\n"
     "  --json         print the JSON object (the only output format; accepted for clarity)\n"
     "  --seed S       sensor-noise seed (default 1)\n"
-    "  --substeps N   integrator substeps per 1 ms control period (default 2)\n"
+    "  --substeps N   integrator substeps per 1 ms control period (default 1)\n"
     "  --log FILE     CSV log at 100 Hz\n"
     "\n"
     "exit status: 0 when the run completed, 1 for an invalid configuration, 2 for a bad command line.\n";
-
-namespace {
-
-double parse_number(std::string_view option, std::string_view value) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-  if (ec != std::errc{} || end != value.data() + value.size()) {
-    throw UsageError(std::string(option) + " expects a number, got '" + std::string(value) + "'");
-  }
-  return v;
-}
-
-long parse_count(std::string_view option, std::string_view value) {
-  long v = 0;
-  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-  if (ec != std::errc{} || end != value.data() + value.size() || v < 0) {
-    throw UsageError(std::string(option) + " expects a non-negative integer, got '" + std::string(value) + "'");
-  }
-  return v;
-}
-
-}  // namespace
 
 int run_sim_command(Args args) {
   sim::StandConfig config;
@@ -87,9 +67,9 @@ int run_sim_command(Args args) {
     } else if (a == "--json") {
       // JSON is the only output format.
     } else if (a == "--seed") {
-      config.seed = static_cast<std::uint64_t>(parse_count(a, value()));
+      config.seed = static_cast<std::uint64_t>(parse_integer(a, value(), 0, std::numeric_limits<long>::max()));
     } else if (a == "--substeps") {
-      config.substeps = static_cast<int>(parse_count(a, value()));
+      config.substeps = static_cast<int>(parse_integer(a, value(), 1, 64));
     } else if (a == "--log") {
       config.log_path = std::string(value());
     } else {

@@ -190,6 +190,25 @@ const std::vector<std::pair<std::string, Setter>>& setters() {
       {"kd_stance", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.kd_stance = as_vec<3>(k, n); }},
       {"k_swing", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.k_swing = as_double(k, n); }},
       {"d_swing", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.d_swing = as_double(k, n); }},
+      {"swing_gains",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         const std::string s = as_string(k, n);
+         if (s == "joint_pd") c.swing_gains = SwingGains::kJointPd;
+         else if (s == "inertia_scaled") c.swing_gains = SwingGains::kInertiaScaled;
+         else fail(k, s, "one of joint_pd, inertia_scaled");
+       }},
+      {"swing_bandwidth_rad_s",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.swing_bandwidth_rad_s = as_double(k, n); }},
+      {"swing_damping_ratio",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.swing_damping_ratio = as_double(k, n); }},
+      {"swing_feedforward",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.swing_feedforward = as_bool(k, n); }},
+      {"stance_entry_blend_s",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.stance_entry_blend_s = as_double(k, n); }},
+      {"torque_limit_row_fraction",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
+         c.torque_limit_row_fraction = as_double(k, n);
+       }},
       {"torque_slew_limit_Nm_per_s",
        [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
          c.torque_slew_limit_Nm_per_s = as_double(k, n);
@@ -254,6 +273,16 @@ const char* friction_pyramid_name(FrictionPyramid p) noexcept {
   return "unknown";
 }
 
+const char* swing_gains_name(SwingGains g) noexcept {
+  switch (g) {
+    case SwingGains::kJointPd:
+      return "joint_pd";
+    case SwingGains::kInertiaScaled:
+      return "inertia_scaled";
+  }
+  return "unknown";
+}
+
 void ControllerConfig::validate() const {
   check_vec<3>("kp_com", kp_com, kPositive);
   check_vec<3>("kd_com", kd_com, kNonNegative);  // K_dcom,z = 0 in Table 1
@@ -296,7 +325,13 @@ void ControllerConfig::validate() const {
   check_vec<3>("kd_stance", kd_stance, kNonNegative);
   check("k_swing", k_swing, kPositive);
   check("d_swing", d_swing, kNonNegative);
+  if (static_cast<int>(swing_gains) < 0 || static_cast<int>(swing_gains) > 1)
+    fail("swing_gains", std::to_string(static_cast<int>(swing_gains)), "one of joint_pd, inertia_scaled");
+  check("swing_bandwidth_rad_s", swing_bandwidth_rad_s, Range{0.0, 200.0, true, false});
+  check("swing_damping_ratio", swing_damping_ratio, Range{0.1, 5.0, false, false});
   check("torque_slew_limit_Nm_per_s", torque_slew_limit_Nm_per_s, kPositiveOrInf);
+  check("stance_entry_blend_s", stance_entry_blend_s, Range{0.0, 100.0, false, false});
+  check("torque_limit_row_fraction", torque_limit_row_fraction, Range{0.0, 1.0, true, false});
   check_int("max_fallback_ticks", max_fallback_ticks, 1, 1000000);
   check("wrench_residual_threshold", wrench_residual_threshold, kPositive);
   check_int("wrench_residual_ticks", wrench_residual_ticks, 1, 1000000);

@@ -1,6 +1,8 @@
 // The whole-body controller tick (whole_body_controller.hpp).
 #include <steepwalk/control/whole_body_controller.hpp>
 
+#include <steepwalk/control/swing_leg.hpp>
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
@@ -53,6 +55,8 @@ void WholeBodyController::reset() noexcept {
   prev_stance_ = {};
   have_prev_stance_ = false;
   for (auto& a : anchor_W_) a.setZero();
+  for (auto& o : entry_offset_B_) o.setZero();
+  entry_age_s_.fill(0.0);
   for (auto& f : held_f_W_) f.setZero();
   for (auto& f : certified_f_W_) f.setZero();
   have_certified_ = {};
@@ -98,7 +102,8 @@ bool WholeBodyController::check_input(const ControlInput& in) const noexcept {
     return false;
   const CentroidalReference& d = in.desired;
   if (!finite3(d.com_W) || !finite3(d.com_vel_W) || !finite3(d.com_acc_W) || !is_rotation(d.R_WB) ||
-      !finite3(d.omega_W) || !finite3(d.omega_dot_W) || !in.q_swing_ref.allFinite() || !in.qd_swing_ref.allFinite())
+      !finite3(d.omega_W) || !finite3(d.omega_dot_W) || !in.q_swing_ref.allFinite() || !in.qd_swing_ref.allFinite() ||
+      !in.qdd_swing_ref.allFinite())
     return false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::size_t u = static_cast<std::size_t>(leg);
@@ -159,9 +164,10 @@ void WholeBodyController::solve_grf(const ControlInput& in, const CentroidalStat
     k.f_max_N = in.f_max_N[u];
     k.jacobian_W = model_.contact_jacobian(l, in.q, R, in.normal_W[u]).block<3, 3>(0, 6 + 3 * leg);
     jacobian_W_[u] = k.jacobian_W;
-    if (config_.torque_limit_constraints) k.tau_max_Nm = model_.torque_limits(l, q_leg);
-    k.tau_offset_Nm = config_.stance_leg_gravity ? model_.leg_gravity_torques(l, q_leg, R.transpose() * kGravityW)
-                                                 : Vec3::Zero();
+    if (config_.torque_limit_constraints)
+      k.tau_max_Nm = config_.torque_limit_row_fraction * model_.torque_limits(l, q_leg);
+    k.tau_offset_Nm =
+        config_.stance_leg_gravity ? model_.leg_gravity_torques(l, q_leg, R.transpose() * kGravityW) : Vec3::Zero();
     scene_leg_[static_cast<std::size_t>(c)] = leg;
     ++c;
   }
@@ -284,10 +290,13 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
 
   // Stance anchors (Sec. 3.1: a stance foot does not move in W): latched when a leg enters stance.
   const bool stance_changed = !have_prev_stance_ || in.stance != prev_stance_;
+  std::array<bool, kNumLegs> entered_stance{};  // a swing leg touched down this tick (not the first tick)
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::size_t u = static_cast<std::size_t>(leg);
     if (in.stance[u] && (!have_prev_stance_ || !prev_stance_[u]))
       anchor_W_[u] = in.base_pos_W + R * model_.foot_position(static_cast<Leg>(leg), leg_vec(in.q, leg));
+    entered_stance[u] = in.stance[u] && have_prev_stance_ && !prev_stance_[u];
+    if (!have_prev_stance_) entry_age_s_[u] = config_.stance_entry_blend_s;  // no blend at the first tick
     if (!in.stance[u]) have_certified_[u] = false;
     if (in.stance[u]) ++out.num_stance;
   }
@@ -340,9 +349,26 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
       out.tau_ff.segment<3>(3 * leg) = -jacobian_W_[u].transpose() * out.grf_W[u];
       if (config_.stance_leg_gravity) out.tau_ff.segment<3>(3 * leg) += model_.leg_gravity_torques(l, q_leg, gravity_B);
       // Sec. 3.1 references in closed form, then IK.
-      const Vec3 p_B = stance_foot_reference_B(anchor_W_[u], in.desired.com_W, in.desired.R_WB, com_offset_B_);
-      const Vec3 v_B = stance_foot_velocity_B(anchor_W_[u], in.desired.com_W, in.desired.com_vel_W, in.desired.R_WB,
-                                              in.desired.omega_W);
+      Vec3 p_B = stance_foot_reference_B(anchor_W_[u], in.desired.com_W, in.desired.R_WB, com_offset_B_);
+      Vec3 v_B = stance_foot_velocity_B(anchor_W_[u], in.desired.com_W, in.desired.com_vel_W, in.desired.R_WB,
+                                        in.desired.omega_W);
+      // Bumpless stance entry (config.hpp, stance_entry_blend_s): a leg that has just touched down starts with the
+      // reference at its foot, and the offset fades out while the gait loads it.
+      const double blend_s = config_.stance_entry_blend_s;
+      if (blend_s > 0.0) {
+        if (entered_stance[u]) {
+          entry_offset_B_[u] = model_.foot_position(l, q_leg) - p_B;
+          entry_age_s_[u] = 0.0;
+        }
+        if (entry_age_s_[u] < blend_s) {
+          const double x = entry_age_s_[u] / blend_s;
+          const double w = 1.0 - x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);  // 1 − minimum-jerk s(x)
+          const double dw = -30.0 * x * x * (1.0 - x) * (1.0 - x) / blend_s;   // d/dt of w
+          p_B += w * entry_offset_B_[u];
+          v_B += dw * entry_offset_B_[u];
+          entry_age_s_[u] += 1.0 / config_.control_rate_hz;
+        }
+      }
       Vec3 q_ref = q_leg;
       const model::HyqModel::IkStatus ik = model_.inverse_kinematics(l, p_B, q_ref);
       Vec3 qd_ref = Vec3::Zero();
@@ -363,13 +389,15 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
     } else {
       out.grf_W[u].setZero();
       out.cone_margin_N[u] = 0.0;
-      // Swing: the leg's own gravity torques plus the joint impedance K_sw, D_sw.
-      out.tau_ff.segment<3>(3 * leg) = model_.leg_gravity_torques(l, q_leg, gravity_B);
+      // Swing: the leg's own gravity torques (and inverse dynamics along the path) plus the swing feedback.
       const Vec3 q_ref = leg_vec(in.q_swing_ref, leg);
       const Vec3 qd_ref = leg_vec(in.qd_swing_ref, leg);
+      const SwingTorques st = swing_leg_torques(config_, model_, l, q_leg, qd_leg, q_ref, qd_ref,
+                                                leg_vec(in.qdd_swing_ref, leg), gravity_B);
       out.q_ref.segment<3>(3 * leg) = q_ref;
       out.qd_ref.segment<3>(3 * leg) = qd_ref;
-      out.tau_pd.segment<3>(3 * leg) = config_.k_swing * (q_ref - q_leg) + config_.d_swing * (qd_ref - qd_leg);
+      out.tau_ff.segment<3>(3 * leg) = st.tau_ff;
+      out.tau_pd.segment<3>(3 * leg) = st.tau_pd;
     }
   }
   if (out.faults & kFaultReferenceIk) ++counters_.reference_ik_faults;

@@ -134,6 +134,7 @@ void StaticWalk::reset(const GaitInput& in) noexcept {
   f_max_.fill(f_max_default_);
   q_swing_ref_ = in.q;
   qd_swing_ref_.setZero();
+  qdd_swing_ref_.setZero();
   swing_ref_W_ = in.foot_pos_W[0];
   swing_start_W_ = swing_ref_W_;
   swing_target_W_ = swing_ref_W_;
@@ -266,33 +267,45 @@ void StaticWalk::start_unload(const GaitInput& in) noexcept {
   phase_start_s_ = in.time_s;
 }
 
-void StaticWalk::evaluate_swing(const GaitInput& /*in*/, double t, Vec3& p_W, Vec3& v_W) const noexcept {
+void StaticWalk::evaluate_swing(const GaitInput& /*in*/, double t, Vec3& p_W, Vec3& v_W, Vec3& a_W) const noexcept {
   if (t >= swing_knot_s_[4]) {
     p_W = swing_target_W_;
     v_W = -gc_.search_speed_m_s * swing_normal_W_;
+    a_W.setZero();
     return;
   }
   int k = 0;
   while (k < 3 && t >= swing_knot_s_[static_cast<std::size_t>(k + 1)]) ++k;
-  Vec3 a;
-  swing_seg_[static_cast<std::size_t>(k)].evaluate(t - swing_knot_s_[static_cast<std::size_t>(k)], p_W, v_W, a);
+  swing_seg_[static_cast<std::size_t>(k)].evaluate(t - swing_knot_s_[static_cast<std::size_t>(k)], p_W, v_W, a_W);
 }
 
-bool StaticWalk::swing_joint_reference(const GaitInput& in, const Vec3& p_W, const Vec3& v_W) noexcept {
+bool StaticWalk::swing_joint_reference(const GaitInput& in, const Vec3& p_W, const Vec3& v_W,
+                                       const Vec3& a_W) noexcept {
   const Leg l = static_cast<Leg>(leg_);
   const Vec3 p_B = in.R_WB.transpose() * (p_W - in.base_pos_W);
   Vec3 q_leg = leg_vec(in.q, leg_);
   if (model_.inverse_kinematics(l, p_B, q_leg) != model::HyqModel::IkStatus::kOk) {
     ++counters_.ik_failures;
     qd_swing_ref_.segment<3>(3 * leg_).setZero();
+    qdd_swing_ref_.segment<3>(3 * leg_).setZero();
     return false;
   }
   // The base is held still while a leg swings, so ṗ_B = Rᵀ ṗ_W (docs/gait.md).
   const Mat3 J = model_.foot_jacobian(l, q_leg);
   Vec3 qd_leg = Vec3::Zero();
-  if (std::abs(J.determinant()) > 1e-6) qd_leg = J.partialPivLu().solve(in.R_WB.transpose() * v_W);
+  Vec3 qdd_leg = Vec3::Zero();
+  if (std::abs(J.determinant()) > 1e-6) {
+    const auto lu = J.partialPivLu();
+    qd_leg = lu.solve(in.R_WB.transpose() * v_W);
+    // q̈ = J⁻¹(p̈_B − J̇ q̇), J̇ q̇ by a forward difference of J along q̇ (the feed-forward of the swing law,
+    // control/swing_leg.hpp; it needs to be right to a few per cent, not exact).
+    constexpr double kStep = 1e-4;  // s
+    const Vec3 Jdot_qd = (model_.foot_jacobian(l, q_leg + kStep * qd_leg) - J) * qd_leg / kStep;
+    qdd_leg = lu.solve(in.R_WB.transpose() * a_W - Jdot_qd);
+  }
   q_swing_ref_.segment<3>(3 * leg_) = q_leg;
   qd_swing_ref_.segment<3>(3 * leg_) = qd_leg;
+  qdd_swing_ref_.segment<3>(3 * leg_) = qdd_leg;
   return true;
 }
 
@@ -327,7 +340,7 @@ void StaticWalk::start_swing(const GaitInput& in) noexcept {
     swing_seg_[k].set(K[k], V[k], Vec3::Zero(), K[k + 1], V[k + 1], Vec3::Zero(),
                       swing_knot_s_[k + 1] - swing_knot_s_[k]);
   searching_ = false;
-  (void)swing_joint_reference(in, p0, Vec3::Zero());
+  (void)swing_joint_reference(in, p0, Vec3::Zero(), Vec3::Zero());
   phase_ = Phase::kSwing;
   phase_start_s_ = in.time_s;
 }
@@ -343,6 +356,7 @@ void StaticWalk::start_load(const GaitInput& in, double f_max_start) noexcept {
   f_min_[u] = f_pin_N_;
   load_duration_s_ = cc_.t_load_s;
   qd_swing_ref_.segment<3>(3 * leg_).setZero();
+  qdd_swing_ref_.segment<3>(3 * leg_).setZero();
   const double t = in.time_s;
   if (gc_.height_correction) {
     // Eq. 12 (Sec. 3.4) moved to the CoM: the controller owns the stance references, so instead of lengthening
@@ -453,10 +467,10 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
           searching_ = true;
           ++counters_.searches;
         } else {
-          Vec3 p, v;
-          evaluate_swing(in, tau, p, v);
+          Vec3 p, v, a;
+          evaluate_swing(in, tau, p, v, a);
           swing_ref_W_ = p;
-          (void)swing_joint_reference(in, p, v);
+          (void)swing_joint_reference(in, p, v, a);
           break;
         }
       }
@@ -473,7 +487,7 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
       bool stop = depth > gc_.search_limit_m;
       if (!stop) {
         const model::JointVector q_prev = q_swing_ref_;
-        stop = !swing_joint_reference(in, p, v) ||
+        stop = !swing_joint_reference(in, p, v, Vec3::Zero()) ||
                model_.jacobian_sigma_min(static_cast<Leg>(leg_), leg_vec(q_swing_ref_, leg_)) < gc_.sigma_min_stop_m;
         if (stop)
           q_swing_ref_ = q_prev;  // hold the last good reference
@@ -488,6 +502,7 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
         walking_ = false;
         ++counters_.no_ground_events;
         qd_swing_ref_.segment<3>(3 * leg_).setZero();
+        qdd_swing_ref_.segment<3>(3 * leg_).setZero();
         enter_stand(in);
       }
       break;
@@ -536,9 +551,12 @@ void StaticWalk::write_output(double t, control::ControlInput& ctrl) noexcept {
   // unused by the controller, finite for its input check).
   ctrl.q_swing_ref = q_swing_ref_;
   ctrl.qd_swing_ref.setZero();
+  ctrl.qdd_swing_ref.setZero();
   for (int leg = 0; leg < model::kNumLegs; ++leg)
-    if (!stance_[static_cast<std::size_t>(leg)])
+    if (!stance_[static_cast<std::size_t>(leg)]) {
       ctrl.qd_swing_ref.segment<3>(3 * leg) = qd_swing_ref_.segment<3>(3 * leg);
+      ctrl.qdd_swing_ref.segment<3>(3 * leg) = qdd_swing_ref_.segment<3>(3 * leg);
+    }
 }
 
 }  // namespace steepwalk::gait

@@ -26,9 +26,11 @@
 #include "kkt_terms.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 
 namespace steepwalk::qp::detail {
 
@@ -62,65 +64,75 @@ using MapMat = Eigen::Map<const Eigen::Matrix<double, R, Cols>, Eigen::Unaligned
 
 /// kkt_residuals() (certificate.hpp) for an N-variable, M-row problem, same definitions and summation order for
 /// Hx and Cx; (p, x, y, z) are the only inputs. When hx_out is given it receives H x (the caller reuses it for the
-/// objective). p must have exactly N variables and M rows.
-template <int N, int M>
+/// objective). p must have exactly N variables and M rows. kInputClean: the caller has checked that no bound is
+/// NaN and every entry of C is finite (the fast path's clean_input()); the NaN check is then skipped and Cᵀy skips
+/// the rows with y_k = 0 (exact: those terms are ±0). cx_known: C x for exactly this x, when the caller has just
+/// computed it with the same summation (FastPath::most_violated() at the final x), so that it is not formed twice.
+template <int N, int M, bool kInputClean = false>
 KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const double* y, const double* z,
-                                 double infinity, double* hx_out = nullptr) noexcept {
+                                 double infinity, double* hx_out = nullptr, const double* cx_known = nullptr) noexcept {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const KktResiduals bad{kInf, kInf, kInf, kInf};
   const RawProblem r(p);
-  // Branch-free checks: a bound may be ±inf but not NaN (b != b only for NaN), and v·0 is 0 exactly when v is
-  // finite (NaN for ±inf and NaN).
-  int nan_bound = 0;
-  double nonfinite = 0.0;
-  for (int k = 0; k < M; ++k) {
-    nan_bound |= static_cast<int>(r.lo[k] != r.lo[k]) | static_cast<int>(r.hi[k] != r.hi[k]);
-    nonfinite += y[k] * 0.0;
+  using VecN = Eigen::Matrix<double, N, 1>;
+  using VecM = Eigen::Matrix<double, M, 1>;
+  if constexpr (!kInputClean) {
+    // A bound may be ±inf but not NaN (b != b only for NaN).
+    int nan_bound = 0;
+    for (int k = 0; k < M; ++k) {
+      nan_bound |= static_cast<int>(r.lo[k] != r.lo[k]) | static_cast<int>(r.hi[k] != r.hi[k]);
+    }
+    for (int j = 0; j < N; ++j) {
+      nan_bound |= static_cast<int>(r.xlo[j] != r.xlo[j]) | static_cast<int>(r.xhi[j] != r.xhi[j]);
+    }
+    if (nan_bound != 0) return bad;
   }
-  for (int j = 0; j < N; ++j) {
-    nan_bound |= static_cast<int>(r.xlo[j] != r.xlo[j]) | static_cast<int>(r.xhi[j] != r.xhi[j]);
-    nonfinite += x[j] * 0.0 + z[j] * 0.0;
-  }
-  if (nan_bound != 0 || nonfinite != 0.0) return bad;
 
   // The three products with fixed sizes (vectorised by Eigen; same sums as kkt_residuals(), order may differ by
   // round-off).
   const MapMat<N, N> H(p.H.data(), N, N, Eigen::OuterStride<>(p.H.outerStride()));
   const MapMat<M, N> C(p.C.data(), M, N, Eigen::OuterStride<>(p.C.outerStride()));
-  const Eigen::Map<const Eigen::Matrix<double, N, 1>> xv(x), zv(z);
-  const Eigen::Map<const Eigen::Matrix<double, M, 1>> yv(y);
-  const Eigen::Matrix<double, N, 1> hx = H.lazyProduct(xv);
-  const Eigen::Matrix<double, N, 1> cty = C.transpose().lazyProduct(yv);
-  const Eigen::Matrix<double, M, 1> cx = C.lazyProduct(xv);
-  double stat = 0.0, hx_norm = 0.0, cty_norm = 0.0, g_norm = 0.0, z_norm = 0.0;
-  // nonfinite (above) goes on collecting v·0 of the products.
-  for (int i = 0; i < N; ++i) {
-    nonfinite += hx[i] * 0.0 + cty[i] * 0.0 + r.g[i] * 0.0;
-    stat = std::max(stat, std::abs(hx[i] + r.g[i] + cty[i] + z[i]));
-    hx_norm = std::max(hx_norm, std::abs(hx[i]));
-    cty_norm = std::max(cty_norm, std::abs(cty[i]));
-    g_norm = std::max(g_norm, std::abs(r.g[i]));
-    z_norm = std::max(z_norm, std::abs(z[i]));
+  const Eigen::Map<const VecN> xv(x), zv(z), gv(r.g);
+  const Eigen::Map<const VecM> yv(y);
+  const VecN hx = H.lazyProduct(xv);
+  VecN cty;
+  if constexpr (kInputClean) {
+    // Only the active rows carry a multiplier (q ≤ N of the M rows).
+    cty.setZero();
+    for (int k = 0; k < M; ++k) {
+      const double yk = y[k];
+      if (yk == 0.0) continue;
+      for (int j = 0; j < N; ++j) cty[j] += r.c(k, j) * yk;
+    }
+  } else {
+    cty = C.transpose().lazyProduct(yv);
   }
+  VecM cx;
+  if (cx_known != nullptr) {
+    for (int k = 0; k < M; ++k) cx[k] = cx_known[k];
+  } else {
+    cx = C.lazyProduct(xv);
+  }
+  const VecN res = hx + gv + cty + zv;
+  // Non-finite inputs or products: v·0 is 0 exactly when v is finite. res covers hx, g, Cᵀy and z, hence x and y
+  // too (0·NaN and 0·inf are NaN, so a non-finite x_j or y_k reaches every entry of Hx or Cᵀy); cx is checked
+  // on its own (it can overflow when the others do not).
+  const double nonfinite = (res.array() * 0.0).sum() + (cx.array() * 0.0).sum();
+  if (nonfinite != 0.0) return bad;
   if (hx_out != nullptr) {
     for (int i = 0; i < N; ++i) hx_out[i] = hx[i];
   }
-  double x_norm = 0.0;
-  for (int j = 0; j < N; ++j) x_norm = std::max(x_norm, std::abs(x[j]));
-  double yz_norm = z_norm;
-  for (int k = 0; k < M; ++k) yz_norm = std::max(yz_norm, std::abs(y[k]));
-
-  double cx_norm = 0.0;
+  const double stat = res.cwiseAbs().maxCoeff();
+  const double z_norm = zv.cwiseAbs().maxCoeff();
+  const double stat_scale =
+      std::max(std::max(hx.cwiseAbs().maxCoeff(), gv.cwiseAbs().maxCoeff()), std::max(cty.cwiseAbs().maxCoeff(), z_norm));
+  const double x_norm = xv.cwiseAbs().maxCoeff();
+  const double yz_norm = std::max(z_norm, yv.cwiseAbs().maxCoeff());
+  const double cx_norm = cx.cwiseAbs().maxCoeff();
   BoundTerms terms{infinity};
-  for (int k = 0; k < M; ++k) {
-    nonfinite += cx[k] * 0.0;
-    cx_norm = std::max(cx_norm, std::abs(cx[k]));
-    terms.visit(cx[k], r.lo[k], r.hi[k], y[k]);
-  }
+  for (int k = 0; k < M; ++k) terms.visit(cx[k], r.lo[k], r.hi[k], y[k]);
   for (int j = 0; j < N; ++j) terms.visit(x[j], r.xlo[j], r.xhi[j], z[j]);
-  if (nonfinite != 0.0) return bad;
-  return scaled_residuals(stat, std::max(std::max(hx_norm, g_norm), std::max(cty_norm, z_norm)), terms,
-                          1.0 + std::max(cx_norm, x_norm), yz_norm);
+  return scaled_residuals(stat, stat_scale, terms, 1.0 + std::max(cx_norm, x_norm), yz_norm);
 }
 
 /// The fast path's answer, written only when solve() returns true.
@@ -167,10 +179,12 @@ class FastPath {
     int iterations = 0;
     const int limit = s.max_iterations > 0 ? s.max_iterations : 50 * (N + M) + 1000;
     // Equalities first, as in core(); a dependent one (rare, and a consistency question) goes to core().
-    for (int k = 0; k < N + M; ++k) {
+    for (int e = 0; e < eq_count_; ++e) {
+      const int k = eq_list_[e];
       const double lo = k < M ? r.lo[k] : r.xlo[k - M];
-      const double hi = k < M ? r.hi[k] : r.xhi[k - M];
-      if (!(std::abs(lo) < s.infinity && lo == hi)) continue;
+      // Every addition and drop counts against the limit, which is never exceeded (the general path then reports
+      // max-iterations).
+      if (iterations >= limit) return reason_ = Reason::kSteps, false;
       if (!add(r, k, 1.0, lo)) return reason_ = Reason::kDependent, false;
       eq_[q_ - 1] = 1;
       ++iterations;
@@ -183,11 +197,12 @@ class FastPath {
       double sigma = 0.0;
       if (warm[w].side == Side::kLower && std::abs(lo) < s.infinity) sigma = 1.0;
       if (warm[w].side == Side::kUpper && std::abs(hi) < s.infinity) sigma = -1.0;
-      if (sigma == 0.0 || lo == hi) continue;                    // equalities are in W already
+      if (sigma == 0.0 || lo == hi) continue;  // equalities are in W already
+      if (iterations >= limit) return reason_ = Reason::kSteps, false;
       if (add(r, k, sigma, sigma > 0 ? lo : -hi)) ++iterations;  // dependent warm rows are skipped, as in core()
     }
     for (int step = 0;; ++step) {
-      if (step > kMaxSteps || iterations > limit) return reason_ = Reason::kSteps, false;
+      if (step > kMaxSteps) return reason_ = Reason::kSteps, false;
       face_solve();
       // Dual feasibility first: drop the most negative inequality multiplier (the threshold of core()).
       double umax = 0.0;
@@ -198,13 +213,15 @@ class FastPath {
         if (eq_[i] == 0 && u_[i] < worst_u) worst_u = u_[i], worst = i;
       }
       if (worst >= 0) {
+        if (iterations >= limit) return reason_ = Reason::kSteps, false;
         drop(worst);
         ++iterations;
         continue;
       }
       double sigma = 1.0, b = 0.0;
-      const int k = most_violated(r, s, sigma, b);
+      const int k = most_violated(r, sigma, b);
       if (k < 0) break;
+      if (iterations >= limit) return reason_ = Reason::kSteps, false;
       if (!add(r, k, sigma, b)) return reason_ = Reason::kDependent, false;  // degenerate: leave it to core()
       ++iterations;
     }
@@ -223,7 +240,7 @@ class FastPath {
           ActiveConstraint{k_[i], eq_[i] != 0 ? Side::kEquality : (sigma_[i] > 0 ? Side::kLower : Side::kUpper)};
     }
     double hx[N];
-    out.kkt = kkt_residuals_fixed<N, M>(p, out.x, out.y, out.z, s.infinity, hx);
+    out.kkt = kkt_residuals_fixed<N, M, true>(p, out.x, out.y, out.z, s.infinity, hx, cx_);
     // The general solver refines above this threshold; leave such cases to it.
     if (!(out.kkt.max() <= 0.01 * s.kkt_tolerance)) return reason_ = Reason::kAccuracy, false;
     reason_ = Reason::kTaken;
@@ -244,15 +261,12 @@ class FastPath {
   // Everything the general validate() checks, as one yes/no, conservatively (a "no" only costs the general
   // path). H's lower triangle is checked by the Cholesky (a NaN or ±inf there makes some pivot NaN or −inf; a PD
   // matrix has max |H_ij| = max H_ii), so this runs after it and checks H's upper triangle by symmetry.
-  bool clean_input(const RawProblem& r, const Settings& s) const noexcept {
+  bool clean_input(const RawProblem& r, const Settings& s) noexcept {
     const double big = s.max_magnitude;
     // |H_ij| ≤ max_diag for i ≥ j (PD) and the upper triangle lies within sym_tol of it.
     const double sym_tol = s.symmetry_tolerance * (1.0 + max_diag_);
     if (!(max_diag_ + sym_tol <= big)) return false;
-    int bad = 0;
-    for (int j = 1; j < N; ++j) {
-      for (int i = 0; i < j; ++i) bad |= static_cast<int>(!(std::abs(r.h(i, j) - r.h(j, i)) <= sym_tol));
-    }
+    int bad = asymmetric(r, sym_tol, std::make_integer_sequence<int, N>{});
     for (int i = 0; i < N; ++i) bad |= static_cast<int>(!(std::abs(r.g[i]) <= big));
     // C: Eigen's vectorised reductions. The sum is finite when every entry is (an overflow only sends a valid
     // problem to the general path); given that, the plain max of |C_kj| is exact.
@@ -260,56 +274,113 @@ class FastPath {
     const double csum = C.sum();
     if (bad != 0 || !std::isfinite(csum) || !(C.cwiseAbs().maxCoeff() <= big)) return false;
     const double inf = s.infinity;
-    // A bound passes when it is absent (|b| ≥ infinity, NaN excluded) or within max_magnitude.
-    const auto bound_ok = [inf, big](double v) {
-      const double a = std::abs(v);
-      return a >= inf || a <= big;
+    // A bound passes when it is absent (|b| ≥ infinity, NaN excluded) or within max_magnitude; lo > hi is invalid
+    // input (the general path writes the message). The same pass lists the equalities (lo = hi present), rows
+    // first, in index order as core() takes them.
+    // lo_eff_/hi_eff_: the bounds with absent ones as ∓inf (for most_violated()); lo_eff > hi_eff is exactly
+    // "both present and lo > hi". The same pass lists the equalities (lo = hi present), rows first, in index order
+    // as core() takes them.
+    constexpr double kInfD = std::numeric_limits<double>::infinity();
+    bool any_bad = false;
+    eq_count_ = 0;
+    // Plain branches: the common cases (an absent bound, a present one in range) take one or two of them.
+    const auto visit = [&](int k, double lo, double hi) {
+      double le = -kInfD, he = kInfD;
+      if (std::abs(lo) < inf) {
+        le = lo;
+        any_bad |= std::abs(lo) > big;
+      } else {
+        any_bad |= lo != lo;  // NaN
+      }
+      if (std::abs(hi) < inf) {
+        he = hi;
+        any_bad |= std::abs(hi) > big;
+      } else {
+        any_bad |= hi != hi;
+      }
+      any_bad |= le > he;
+      lo_eff_[k] = le;
+      hi_eff_[k] = he;
+      if (le == he) eq_list_[eq_count_++] = k;  // both present and equal (−inf ≠ +inf)
     };
-    const auto pair_ok = [&](double lo, double hi) {
-      if (!bound_ok(lo) || !bound_ok(hi)) return false;
-      const bool lp = std::abs(lo) < inf, hp = std::abs(hi) < inf;
-      return !(lp && hp && lo > hi);  // lo > hi: invalid input, the general path writes the message
-    };
-    bool ok = true;
-    for (int k = 0; k < M; ++k) ok = ok && pair_ok(r.lo[k], r.hi[k]);
-    for (int j = 0; j < N; ++j) ok = ok && pair_ok(r.xlo[j], r.xhi[j]);
-    return ok;
+    for (int k = 0; k < M; ++k) visit(k, r.lo[k], r.hi[k]);
+    for (int j = 0; j < N; ++j) visit(M + j, r.xlo[j], r.xhi[j]);
+    return !any_bad;
+  }
+
+  // Nonzero when some |H_ij − H_ji| > tol or is NaN; columns unrolled with compile-time bounds (see cholesky()).
+  template <int... J>
+  static int asymmetric(const RawProblem& r, double tol, std::integer_sequence<int, J...> /*columns*/) noexcept {
+    return (asymmetric_column<J>(r, tol) | ...);
+  }
+  template <int J>
+  static int asymmetric_column(const RawProblem& r, double tol) noexcept {
+    for (int i = 0; i < J; ++i) {
+      if (!(std::abs(r.h(i, J) - r.h(J, i)) <= tol)) return 1;  // a branch: cheaper than accumulating flags
+    }
+    return 0;
   }
 
   // H = LLᵀ from the lower triangle of H (as the general cholesky()); false on a small or non-finite pivot.
+  // Left-looking, column by column, with the column index a template parameter: every loop then has a
+  // compile-time trip count and the compiler emits straight-line SSE2 code (the runtime-bounded loops spent about
+  // 5.5 instructions per multiply-add on prologues and epilogues).
   bool cholesky(const RawProblem& r) noexcept {
     double max_diag = 0.0;
     for (int i = 0; i < N; ++i) max_diag = std::max(max_diag, r.h(i, i));
     max_diag_ = max_diag;
     if (!(max_diag > 0.0)) return false;
-    const double threshold = kPivotTol * max_diag;
-    // Left-looking, column-major work array: column j −= L(j,k)·column k for k < j, contiguous (vectorised).
-    for (int j = 0; j < N; ++j) {
-      double col[N];
-      for (int i = j; i < N; ++i) col[i] = r.h(i, j);
-      for (int k = 0; k < j; ++k) {
-        const double ljk = lc_[k][j];
-        for (int i = j; i < N; ++i) col[i] -= lc_[k][i] * ljk;
-      }
-      const double s = col[j];
-      if (!(s > threshold)) return false;  // also false for NaN
-      const double ljj = std::sqrt(s);
-      const double inv = 1.0 / ljj;
-      inv_diag_[j] = inv;
-      lc_[j][j] = ljj;
-      for (int i = j + 1; i < N; ++i) lc_[j][i] = col[i] * inv;
+    return cholesky_columns(r, kPivotTol * max_diag, std::make_integer_sequence<int, N>{});
+  }
+  template <int... J>
+  bool cholesky_columns(const RawProblem& r, double threshold, std::integer_sequence<int, J...> /*columns*/) noexcept {
+    return (cholesky_column<J>(r, threshold) && ...);
+  }
+  // Column J: col = H(J.., J) − Σ_{k<J} L(J, k)·L(J.., k), then L(J.., J) = col / √col[J].
+  template <int J>
+  bool cholesky_column(const RawProblem& r, double threshold) noexcept {
+    double col[N];
+    for (int i = J; i < N; ++i) col[i] = r.h(i, J);
+    for (int k = 0; k < J; ++k) {
+      const double ljk = lc_[k][J];
+      for (int i = J; i < N; ++i) col[i] -= lc_[k][i] * ljk;
     }
+    const double s = col[J];
+    if (!(s > threshold)) return false;  // also false for NaN
+    const double ljj = std::sqrt(s);
+    const double inv = 1.0 / ljj;
+    inv_diag_[J] = inv;
+    lc_[J][J] = ljj;
+    for (int i = J + 1; i < N; ++i) lc_[J][i] = col[i] * inv;
     return true;
   }
 
   // out[first..N) = (L⁻¹w)[first..N) for w with w[0..first) = 0, column by column (contiguous axpy on lc_);
   // w is overwritten.
+  // Dispatches on `first` to an instantiation with compile-time loop bounds (see cholesky()).
   void lower_solve(double* w, int first, double* out) const noexcept {
-    for (int j = first; j < N; ++j) {
-      const double vj = w[j] * inv_diag_[j];
-      out[j] = vj;
-      for (int i = j + 1; i < N; ++i) w[i] -= lc_[j][i] * vj;
-    }
+    static constexpr auto kTable = lower_solve_table(std::make_integer_sequence<int, N>{});
+    if (first >= N) return;
+    (this->*kTable[static_cast<std::size_t>(first)])(w, out);
+  }
+  using LowerSolveFn = void (FastPath::*)(double*, double*) const noexcept;
+  template <int... F>
+  static constexpr std::array<LowerSolveFn, N> lower_solve_table(std::integer_sequence<int, F...> /*firsts*/) {
+    return {&FastPath::lower_solve_from<F>...};
+  }
+  template <int First>
+  void lower_solve_from(double* w, double* out) const noexcept {
+    lower_solve_steps<First>(w, out, std::make_integer_sequence<int, N - First>{});
+  }
+  template <int First, int... D>
+  void lower_solve_steps(double* w, double* out, std::integer_sequence<int, D...> /*offsets*/) const noexcept {
+    (lower_solve_step<First + D>(w, out), ...);
+  }
+  template <int J>
+  void lower_solve_step(double* w, double* out) const noexcept {
+    const double vj = w[J] * inv_diag_[J];
+    out[J] = vj;
+    for (int i = J + 1; i < N; ++i) w[i] -= lc_[J][i] * vj;
   }
 
   // Append constraint k with orientation σ and right-hand side b: v = L⁻¹a, one new row/column of the Gram
@@ -398,16 +469,23 @@ class FastPath {
     for (int i = 0; i < q_; ++i) {
       for (int j = 0; j < N; ++j) y[j] += u_[i] * v_[i][j];
     }
-    for (int i = N - 1; i >= 0; --i) {
-      double s = y[i];
-      for (int k = i + 1; k < N; ++k) s -= lc_[i][k] * x_[k];
-      x_[i] = s * inv_diag_[i];
-    }
+    back_substitute(y, std::make_integer_sequence<int, N>{});
+  }
+  // x = L⁻ᵀy, rows N−1 … 0 with compile-time bounds (see cholesky()).
+  template <int... D>
+  void back_substitute(const double* y, std::integer_sequence<int, D...> /*offsets*/) noexcept {
+    (back_substitute_row<N - 1 - D>(y), ...);
+  }
+  template <int I>
+  void back_substitute_row(const double* y) noexcept {
+    double s = y[I];
+    for (int k = I + 1; k < N; ++k) s -= lc_[I][k] * x_[k];
+    x_[I] = s * inv_diag_[I];
   }
 
   // The most violated row or bound outside W at x_ (violation / ‖C_k‖, the measure of core()), −1 when none
   // exceeds kFeasibilityTol·(1 + max(‖Cx‖, ‖x‖)).
-  int most_violated(const RawProblem& r, const Settings& s, double& sigma, double& b) noexcept {
+  int most_violated(const RawProblem& r, double& sigma, double& b) noexcept {
     double cx[M] = {};
     for (int j = 0; j < N; ++j) {
       const double xj = x_[j];
@@ -417,20 +495,24 @@ class FastPath {
     for (int k = 0; k < M; ++k) scale = std::max(scale, std::abs(cx[k]));
     for (int j = 0; j < N; ++j) scale = std::max(scale, std::abs(x_[j]));
     const double tol = kFeasibilityTol * (1.0 + scale);
-    const double inf = s.infinity;
     int best = -1;
     double best_v = 0.0;
-    const auto visit = [&](int k, double v, double lo, double hi) {
-      if (in_w_[k] != 0) return;
-      const bool low = std::abs(lo) < inf && v < lo - tol;
-      const bool high = std::abs(hi) < inf && v > hi + tol;
-      if (!low && !high) return;
+    // lo_eff_/hi_eff_ (clean_input()) hold absent bounds as ∓inf, which no finite v violates.
+    const auto visit = [&](int k, double v) {
+      const double lo = lo_eff_[k], hi = hi_eff_[k];
+      const bool low = v < lo - tol;
+      const bool high = v > hi + tol;
+      if (!(low || high) || in_w_[k] != 0) return;
       const double w = k < M ? inv_norm(r, k) : 1.0;
       const double viol = (low ? lo - v : v - hi) * w;
       if (viol > best_v) best_v = viol, best = k, sigma = low ? 1.0 : -1.0, b = low ? lo : -hi;
     };
-    for (int k = 0; k < M; ++k) visit(k, cx[k], r.lo[k], r.hi[k]);
-    for (int j = 0; j < N; ++j) visit(M + j, x_[j], r.xlo[j], r.xhi[j]);
+    for (int k = 0; k < M; ++k) visit(k, cx[k]);
+    for (int j = 0; j < N; ++j) visit(M + j, x_[j]);
+    // At the final x (nothing violated) the certificate reuses C x.
+    if (best < 0) {
+      for (int k = 0; k < M; ++k) cx_[k] = cx[k];
+    }
     return best;
   }
 
@@ -462,6 +544,11 @@ class FastPath {
   int q_ = 0;
   std::int8_t in_w_[N + M] = {};
   double inv_norm_[M] = {};
+  double cx_[M] = {};  // C x_ as of the last most_violated()
+  int eq_list_[N + M] = {};  // the equalities found by clean_input()
+  double lo_eff_[N + M] = {};  // bounds of rows then variables, absent ones as ∓inf (clean_input())
+  double hi_eff_[N + M] = {};
+  int eq_count_ = 0;
   bool have_inv_norm_ = false;
 };
 

@@ -83,6 +83,9 @@ constexpr double kFeasibilityTol = 1e-13;
 constexpr double kPivotTol = 1e-12;
 // Proximal weight relative to ‖H‖₂.
 constexpr double kProxRel = 1e-6;
+// A dependent normal a = N r whose face value Σ r_i b_i is within this × (1 + max |r_i b_i|) of b is satisfied
+// (degenerate vertex).
+constexpr double kImpliedTol = 1e-12;
 // Complete-pivoting LU: a pivot below this × max |K_ij| ends the factorisation (rank found).
 constexpr double kLuPivotTol = 1e-13;
 
@@ -186,9 +189,9 @@ struct Solver<MaxN, MaxM>::Workspace {
   Mat L, J, R, A;
   VecN x, xk, xbest, zstep, d, r, u, ubest, w1, wg, ctmp, hx, geff, nvec, zmul, dxs, dus;
   VecM cx, inv_norm, ymul;
-  IntN act_k, act_eq, act_k_best, act_eq_best;
-  VecN act_sigma, act_sigma_best;
-  int q_best = 0;
+  IntN act_k, act_eq, act_k_best, act_eq_best, act_k_alt, act_eq_alt;
+  VecN act_sigma, act_sigma_best, act_sigma_alt, xalt, ualt;
+  int q_best = 0, q_alt = 0;
   IntK pos;
   MatKkt K;
   VecKkt kb, ksol;
@@ -204,11 +207,11 @@ struct Solver<MaxN, MaxM>::Workspace {
     const Index nn = max_n, mm = max_m;
     for (Mat* mat : {&L, &J, &R, &A}) mat->setZero(nn, nn);
     for (VecN* v : {&x, &xk, &xbest, &zstep, &d, &r, &u, &ubest, &w1, &wg, &ctmp, &hx, &geff, &nvec, &zmul, &dxs, &dus,
-                    &act_sigma, &act_sigma_best}) {
+                    &act_sigma, &act_sigma_best, &act_sigma_alt, &xalt, &ualt}) {
       v->setZero(nn);
     }
     for (VecM* v : {&cx, &inv_norm, &ymul}) v->setZero(mm);
-    for (IntN* v : {&act_k, &act_eq, &act_k_best, &act_eq_best}) v->setZero(nn);
+    for (IntN* v : {&act_k, &act_eq, &act_k_best, &act_eq_best, &act_k_alt, &act_eq_alt}) v->setZero(nn);
     pos.setConstant(nn + mm, -1);
     K.setZero(2 * nn, 2 * nn);
     kb.setZero(2 * nn);
@@ -378,6 +381,28 @@ struct Solver<MaxN, MaxM>::Workspace {
     }
   }
 
+  // For a dependent pending normal a = N r (r current): is aᵀx ≥ b implied by the active constraints on the face,
+  // aᵀx = Σ r_i b_i, up to the round-off of that sum?
+  [[nodiscard]] bool implied_satisfied(double b) const noexcept {
+    double implied = 0.0, scale = std::abs(b);
+    for (int i = 0; i < q; ++i) {
+      const double t = r(i) * rhs(act_k(i), act_sigma(i));
+      implied += t;
+      scale = std::max(scale, std::abs(t));
+    }
+    return implied >= b - kImpliedTol * (1.0 + scale);
+  }
+
+  // The pending constraint (normal a = N r) leaves without entering: its multiplier u_plus goes to the active
+  // normals (u += u_plus r), clamped at zero for inequalities.
+  void fold_pending(double u_plus) noexcept {
+    if (!(u_plus > 0.0)) return;
+    for (int i = 0; i < q; ++i) {
+      u(i) += u_plus * r(i);
+      if (!act_eq(i)) u(i) = std::max(u(i), 0.0);
+    }
+  }
+
   // Farkas weights: `scale` on the pending constraint (k, σ), −scale·r on the active ones (r = R⁻¹d₁, a = Nr).
   void build_farkas(Index k, double sigma, double scale) noexcept {
     ymul.head(m).setZero();
@@ -505,6 +530,14 @@ struct Solver<MaxN, MaxM>::Workspace {
     }
   }
 
+  // The iteration limit struck while the start face was being assembled: x, u become the optimum of the face
+  // built so far (finite, like every published iterate).
+  CoreStatus stop_in_setup() noexcept {
+    active_rhs(nvec);
+    face_solve(geff, nvec, x, u);
+    return CoreStatus::kMaxIterations;
+  }
+
   // ---- the dual active-set core on the factor in L (H or H + ρI) with linear term geff ----------------------
   // warm_src: constraints to start from (nullptr/0: cold). On kInfeasible, ymul/zmul hold the Farkas certificate.
   CoreStatus core(const ActiveConstraint* warm_src, int warm_n) noexcept {
@@ -533,6 +566,7 @@ struct Solver<MaxN, MaxM>::Workspace {
         pos(k) = -2;  // dependent and consistent: satisfied on the face, never a candidate
         continue;
       }
+      if (iterations >= iteration_limit) return stop_in_setup();
       add_active(k, 1.0, true);
       ++iterations;
     }
@@ -547,6 +581,7 @@ struct Solver<MaxN, MaxM>::Workspace {
       if (sigma == 0.0 || q >= n) continue;
       compute_d(k, sigma);
       if (dependent) continue;
+      if (iterations >= iteration_limit) return stop_in_setup();
       add_active(k, sigma, false);
       ++iterations;
     }
@@ -562,6 +597,7 @@ struct Solver<MaxN, MaxM>::Workspace {
         if (!act_eq(i) && u(i) < worst_u) worst_u = u(i), worst = i;
       }
       if (worst < 0) break;
+      if (iterations >= iteration_limit) return CoreStatus::kMaxIterations;  // x, u: the current face's optimum
       drop_active(worst);
       ++iterations;
     }
@@ -581,6 +617,16 @@ struct Solver<MaxN, MaxM>::Workspace {
         ++iterations;
         compute_d(k, sigma);
         compute_r();
+        if (dependent && implied_satisfied(b)) {
+          // a = N r, so on the face aᵀx = Σ r_i b_i exactly: the violation measured at x is round-off in x at a
+          // degenerate vertex (more active constraints than the face can carry), not a constraint to add. Any
+          // multiplier already moved onto a (u_plus, from partial steps that left x unchanged) is handed back to
+          // the active normals through a = N r, which keeps Hx + g = N u.
+          fold_pending(u_plus);
+          pos(k) = -3;
+          ++set_aside;
+          break;
+        }
         double t1 = kInf;
         int l = -1;
         for (int i = 0; i < q; ++i) {
@@ -600,6 +646,7 @@ struct Solver<MaxN, MaxM>::Workspace {
           if (farkas_valid()) return CoreStatus::kInfeasible;
           // a ∈ span N and aᵀx = b holds on the face up to round-off: a degenerate vertex, not a contradiction.
           // Set k aside until the active set loses a constraint.
+          fold_pending(u_plus);
           pos(k) = -3;
           ++set_aside;
           break;
@@ -732,6 +779,23 @@ struct Solver<MaxN, MaxM>::Workspace {
     act_sigma_best.head(q) = act_sigma.head(q);
     act_eq_best.head(q) = act_eq.head(q);
   }
+  // A second slot, for the warm answer while the cold retry runs (solve_strict).
+  void save_alt() noexcept {
+    xalt.head(n) = x.head(n);
+    ualt.head(q) = u.head(q);
+    q_alt = q;
+    act_k_alt.head(q) = act_k.head(q);
+    act_sigma_alt.head(q) = act_sigma.head(q);
+    act_eq_alt.head(q) = act_eq.head(q);
+  }
+  void restore_alt() noexcept {
+    x.head(n) = xalt.head(n);
+    q = q_alt;
+    u.head(q) = ualt.head(q);
+    act_k.head(q) = act_k_alt.head(q);
+    act_sigma.head(q) = act_sigma_alt.head(q);
+    act_eq.head(q) = act_eq_alt.head(q);
+  }
   void restore_best() noexcept {
     x.head(n) = xbest.head(n);
     q = q_best;
@@ -773,8 +837,17 @@ struct Solver<MaxN, MaxM>::Workspace {
     xo = xx.head(n);
     yo = yy.head(m);
     zo = zz.head(n);
+    // No status ever carries a non-finite vector (a guard: the iterates stay finite for valid input, but an
+    // overflow in a huge, badly scaled problem must not reach the caller as NaN). Such entries become 0 and the
+    // certificate below judges what is left.
+    if (!(xo.allFinite() && yo.allFinite() && zo.allFinite())) {
+      xo = xo.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+      yo = yo.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+      zo = zo.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
+      known = nullptr;
+    }
     result.kkt = known != nullptr ? *known : kkt_residuals(*p, xo, yo, zo, settings.infinity);
-    result.objective = objective_at(xx);
+    result.objective = objective_at(xo);
   }
 
   // Finite zeros of consistent sizes for failure statuses that have no iterate.
@@ -895,7 +968,7 @@ struct Solver<MaxN, MaxM>::Workspace {
         return false;
       }
       const auto& a = fast_answer;
-      result = Result{};
+      // Every field is written below (no Result{} first: clearing the 256-byte message costs more than the rest).
       n = MaxN;
       m = MaxM;
       Vector& xo = x_out.sized(n);
@@ -915,8 +988,10 @@ struct Solver<MaxN, MaxM>::Workspace {
       result.objective = a.objective;
       result.kkt = a.kkt;
       result.iterations = a.iterations;
+      result.outer_iterations = 0;
       result.active_count = a.active_count;
       result.warm_started = warm_used;
+      result.min_eigenvalue = 0.0;
       result.fast_path = true;
       // A constant message: the figures are in the Result itself (no formatting on the real-time path).
       static constexpr char kMessage[] = "solved (fast path): kkt <= 0.01 * kkt_tolerance";
@@ -956,10 +1031,25 @@ struct Solver<MaxN, MaxM>::Workspace {
     }
     dir_out.sized(n).setZero();
 
-    if (cholesky(0.0)) {
+    const bool strict = cholesky(0.0);
+    if (strict) {
       solve_strict(warm_src, warm_n);
     } else {
       solve_semidefinite(warm_src, warm_n);
+    }
+    if (warm_n > 0 && result.status != Status::kSolved && result.status != Status::kNonConvex &&
+        result.status != Status::kPrimalInfeasible) {
+      // A warm start must not answer worse than a cold one (solver.hpp): on badly conditioned problems the warm
+      // face can end uncertified, or with a ray that passes the relative ray test while a cold start certifies an
+      // optimum. Such a warm answer is replaced by a cold solve (the iteration count goes on: the limit is per
+      // solve). A verified Farkas certificate is kept.
+      result.outer_iterations = 0;
+      dir_out.sized(n).setZero();
+      if (strict) {
+        solve_strict(nullptr, 0);
+      } else {
+        solve_semidefinite(nullptr, 0);
+      }
     }
     result.iterations = iterations;
     result.active_count = active_out_count;
@@ -1009,6 +1099,27 @@ struct Solver<MaxN, MaxM>::Workspace {
     const CoreStatus cs = core(warm_src, warm_n);
     if (cs == CoreStatus::kInfeasible) return finish_infeasible();
     if (cs == CoreStatus::kMaxIterations) return finish_max_iterations();
+    KktResiduals kkt = refined_certificate();
+    if (kkt.max() > settings.kkt_tolerance && warm_n > 0) {
+      // A warm start reaches the optimal face by another sequence of rotations than a cold one; on a badly
+      // conditioned face the two factorisations differ by more than the tolerance. The answer must not be worse
+      // than a cold start's, so an uncertified warm answer is retried cold and the better certificate kept.
+      save_alt();
+      const CoreStatus cold = core(nullptr, 0);
+      if (cold == CoreStatus::kInfeasible) return finish_infeasible();  // its Farkas certificate was verified
+      KktResiduals k_cold{kInf, kInf, kInf, kInf};
+      if (cold == CoreStatus::kOptimal) k_cold = refined_certificate();
+      if (k_cold.max() < kkt.max()) {
+        kkt = k_cold;
+      } else {
+        restore_alt();
+      }
+    }
+    finish_solved(&kkt);
+  }
+
+  // Certificate of the core's answer after up to two steps of iterative refinement (each kept only if it helps).
+  KktResiduals refined_certificate() noexcept {
     map_multipliers(u, ymul, zmul);
     KktResiduals kkt = certify(x, ymul, zmul);
     for (int pass = 0; pass < 2 && kkt.max() > 0.01 * settings.kkt_tolerance; ++pass) {
@@ -1022,7 +1133,7 @@ struct Solver<MaxN, MaxM>::Workspace {
       }
       kkt = k2;
     }
-    finish_solved(&kkt);
+    return kkt;
   }
 
   void solve_semidefinite(const ActiveConstraint* warm_src, int warm_n) noexcept {

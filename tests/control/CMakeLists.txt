@@ -14,7 +14,7 @@ steepwalk_add_test(control_wbc
   SOURCES control_wbc_test.cpp
   LIBS steepwalk::control steepwalk_testing
   REQS SW-CTRL-003 SW-CTRL-004 SW-CTRL-011 SW-CTRL-012 SW-CTRL-013 SW-CTRL-014 SW-CTRL-015 SW-CTRL-016
-       SW-CTRL-017 SW-CTRL-018 SW-CTRL-019 SW-CTRL-021 SW-CTRL-033
+       SW-CTRL-017 SW-CTRL-018 SW-CTRL-019 SW-CTRL-021 SW-CTRL-033 SW-GAIT-104
   LABELS control unit realtime
   TIMEOUT 120)
 
@@ -38,3 +38,10 @@ steepwalk_add_test(control_baselines
   REQS SW-CTRL-030 SW-CTRL-031 SW-CTRL-032
   LABELS control unit realtime
   TIMEOUT 120)
+
+steepwalk_add_test(control_swing
+  SOURCES control_swing_test.cpp
+  LIBS steepwalk::control steepwalk::sim steepwalk_testing
+  REQS SW-GAIT-100 SW-GAIT-101 SW-GAIT-102 SW-GAIT-103
+  LABELS control unit
+  TIMEOUT 60)

@@ -224,9 +224,12 @@ BOOST_AUTO_TEST_CASE(stance_references_keep_world_fixed_feet_fixed) {
   }
 }
 
-// Stance PD (eq. 10) acts around the references; swing legs get K_sw, D_sw plus their own gravity torques.
+// Stance PD (eq. 10) acts around the references; with swing_gains = joint_pd (Table 1 as printed) swing legs get
+// K_sw, D_sw plus their own gravity torques (the default inertia-scaled law: control_swing_test.cpp).
 BOOST_AUTO_TEST_CASE(stance_pd_and_swing_impedance) {
   ControllerConfig cfg;
+  cfg.swing_gains = SwingGains::kJointPd;
+  cfg.swing_feedforward = false;
   cfg.torque_slew_limit_Nm_per_s = std::numeric_limits<double>::infinity();
   WholeBodyController wbc(cfg);
   ControlInput in = wbc.standing_input();
@@ -253,6 +256,7 @@ BOOST_AUTO_TEST_CASE(stance_pd_and_swing_impedance) {
 BOOST_AUTO_TEST_CASE(output_is_clamped_and_slew_limited) {
   ControllerConfig cfg;
   cfg.torque_slew_limit_Nm_per_s = 5000.0;  // 5 N m per 1 ms tick
+  cfg.swing_gains = SwingGains::kJointPd;   // K_sw = 300: the swing error below demands 600 N m
   WholeBodyController wbc(cfg);
   ControlInput in = wbc.standing_input();
   in.stance = {true, true, true, false};
@@ -463,7 +467,9 @@ BOOST_AUTO_TEST_CASE(torque_limit_rows_bind_only_when_needed) {
     with.compute(in, out);
     BOOST_TEST(out.qp_status == steepwalk::qp::Status::kSolved);
     BOOST_TEST(out.qp_torque_rows_used);
-    for (int j = 0; j < 12; ++j) BOOST_TEST(std::abs(out.tau_ff[j]) <= out.tau_max[j] * (1.0 + 1e-9));
+    // The rows keep torque_limit_row_fraction of τ_max (headroom for the feedback), not τ_max itself.
+    for (int j = 0; j < 12; ++j)
+      BOOST_TEST(std::abs(out.tau_ff[j]) <= cfg.torque_limit_row_fraction * out.tau_max[j] * (1.0 + 1e-9));
     if (tick == 0) first = out.grf_W;
     for (std::size_t i = 0; i < 4; ++i) BOOST_TEST((out.grf_W[i] - first[i]).norm() < 1e-9 * (1.0 + first[i].norm()));
   }

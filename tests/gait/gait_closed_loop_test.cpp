@@ -56,7 +56,9 @@ void groove_cycle(const char* name, const control::ControllerConfig& cc) {
   RunStats s;
   const double x0 = cl.true_com_W().x();
   BOOST_REQUIRE(cl.gait_.walk(10.0));
-  cl.run(46.0, s, [] {});
+  // One gait cycle: 4 × 11 s nominal plus the search that ends each swing (the inertia-scaled swing law presses
+  // the 30 N touchdown force softly, ≈ 0.6 s of search per step, docs/gait.md), hence 50 s.
+  cl.run(50.0, s, [] {});
   const double progress = cl.true_com_W().x() - x0;
   report(name, cl, s, progress);
   BOOST_TEST(cl.gait_.counters().steps >= 4u);  // one full gait cycle
@@ -71,11 +73,11 @@ void groove_cycle(const char* name, const control::ControllerConfig& cc) {
 
 // The paper's settings: torque limits handled by the cost only (the URDF's 150 N m clamp acts in the controller
 // and in the simulator; the saturated ticks are reported).
-BOOST_AUTO_TEST_CASE(groove_50_deg_one_gait_cycle) { groove_cycle("groove 50 deg, 46 s", control::ControllerConfig{}); }
+BOOST_AUTO_TEST_CASE(groove_50_deg_one_gait_cycle) { groove_cycle("groove 50 deg, 50 s", control::ControllerConfig{}); }
 
 // The same with the torque limits as hard QP rows (ControllerConfig::torque_limit_constraints).
 BOOST_AUTO_TEST_CASE(groove_50_deg_one_gait_cycle_torque_rows) {
   control::ControllerConfig cc;
   cc.torque_limit_constraints = true;
-  groove_cycle("groove 50 deg, 46 s, torque-limit rows", cc);
+  groove_cycle("groove 50 deg, 50 s, torque-limit rows", cc);
 }

@@ -347,6 +347,36 @@ BOOST_AUTO_TEST_CASE(swing_shape_clearance_and_touchdown_point) {
   BOOST_TEST((r.walk.swing_foot_reference_W() - target).norm() < 2e-4);
 }
 
+// The swing's joint acceleration reference (the feed-forward of the swing law, control/swing_leg.hpp) is the time
+// derivative of the joint rate reference: compared with central differences of qd_swing_ref over the swing; zero
+// on the stance legs.
+BOOST_AUTO_TEST_CASE(swing_acceleration_reference_is_the_rate_derivative) {
+  Rig r;
+  r.walk.walk(10.0);
+  BOOST_REQUIRE(r.run_until(12.0, [&] { return r.walk.phase() == Phase::kSwing; }));
+  const int leg = r.walk.swing_leg();
+  const double t_start = r.t - kDt;
+  std::vector<Vec3> qd, qdd;
+  while (r.walk.phase() == Phase::kSwing && r.t - t_start < r.cc.t_swing_s - 2 * kDt) {
+    r.tick();
+    qd.push_back(r.ctrl.qd_swing_ref.segment<3>(3 * leg));
+    qdd.push_back(r.ctrl.qdd_swing_ref.segment<3>(3 * leg));
+    for (int other = 0; other < 4; ++other)
+      if (other != leg) BOOST_TEST(r.ctrl.qdd_swing_ref.segment<3>(3 * other).norm() == 0.0);
+  }
+  BOOST_REQUIRE(qd.size() > 100u);
+  double worst = 0.0, peak = 0.0;
+  for (std::size_t k = 1; k + 1 < qd.size(); ++k) {
+    const Vec3 fd = (qd[k + 1] - qd[k - 1]) / (2.0 * kDt);
+    worst = std::max(worst, (fd - qdd[k]).cwiseAbs().maxCoeff());
+    peak = std::max(peak, qdd[k].cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST_MESSAGE("swing qdd reference: peak " << peak << " rad/s^2, largest difference to the rate's derivative "
+                                                  << worst);
+  BOOST_TEST(peak > 0.1);  // the swing accelerates the leg
+  BOOST_TEST(worst < 0.02 * peak + 1e-3);
+}
+
 // Sec. 3.3: an early contact ends the swing; a late one is found by the search along −n.
 BOOST_AUTO_TEST_CASE(early_touchdown_ends_the_swing) {
   Rig r;

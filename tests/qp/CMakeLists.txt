@@ -58,3 +58,15 @@ steepwalk_add_test(qp_solver_fastpath
 target_include_directories(qp_solver_fastpath PRIVATE ${PROJECT_SOURCE_DIR}/src/qp)
 target_compile_definitions(qp_solver_fastpath PRIVATE STEEPWALK_GRF_FILE="${STEEPWALK_SHARED_DIR}/qp/grf-groove-dev.qp")
 # ---- end: qp_solver_fastpath ----
+
+# ---- begin: qp_solver_degenerate (owned by helper "qp3"; degenerate vertices and the iteration limit) ----
+steepwalk_add_test(qp_solver_degenerate
+  SOURCES test_solver_degenerate.cpp
+  LIBS steepwalk::qp steepwalk_testing
+  REQS SW-QP-100 SW-QP-101 SW-QP-102
+  LABELS qp unit property
+  ENV "RC_PARAMS=seed=20261214 max_success=2000"
+  TIMEOUT 300)
+target_compile_definitions(qp_solver_degenerate PRIVATE
+  STEEPWALK_DEGENERATE_QP="${CMAKE_CURRENT_SOURCE_DIR}/data/grf_all_fmax_zero_degenerate.qp")
+# ---- end: qp_solver_degenerate ----

@@ -44,14 +44,14 @@ endif()
 steepwalk_add_test(sim_contact
   SOURCES sim_contact_test.cpp
   LIBS steepwalk::sim steepwalk_testing
-  REQS SW-SIM-030 SW-SIM-031 SW-SIM-032 SW-SIM-033 SW-SIM-005 SW-SIM-006
+  REQS SW-SIM-030 SW-SIM-031 SW-SIM-032 SW-SIM-033 SW-SIM-005 SW-SIM-006 SW-SIM-012
   LABELS sim physics
   TIMEOUT 300)
 
 steepwalk_add_test(sim_stand
   SOURCES sim_stand_test.cpp
   LIBS steepwalk::sim Boost::unit_test_framework
-  REQS SW-SIM-040 SW-SIM-041 SW-SIM-042
+  REQS SW-SIM-040 SW-SIM-041 SW-SIM-042 SW-SIM-012
   LABELS sim physics
   TIMEOUT 300)
 

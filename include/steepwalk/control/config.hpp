@@ -35,6 +35,12 @@ enum class FrictionPyramid : int {
   kInscribed = 1,      ///< |f·t_k| ≤ (μ/√2) f_n: every force of the pyramid lies inside the cone
 };
 
+/// The swing-leg joint law of eq. 10 (swing_leg.hpp).
+enum class SwingGains : int {
+  kJointPd = 0,        ///< K_sw, D_sw on every joint (Table 1 as printed)
+  kInertiaScaled = 1,  ///< M(q)[ω² e + 2ζω ė]: one error bandwidth on every joint direction (default)
+};
+
 /// All parameters of the controller. Units: SI; gains per Table 1 (they carry force and moment units because the
 /// PD laws of eq. 3–4 are applied multiplied through by m and I_G, issue 3 §1).
 struct ControllerConfig {
@@ -56,8 +62,12 @@ struct ControllerConfig {
   double f_min_N = 0.0;                   ///< default lower bound on each normal force, N (≥ 0)
   double f_max_mass_multiple = 10.0;      ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
   bool torque_limit_constraints = false;  ///< add |τ_ff,i| ≤ τ_max(q) as hard QP rows (paper: off)
-  double qp_kkt_tolerance = 1e-9;         ///< certificate tolerance of the QP (qp::Settings::kkt_tolerance)
-  int qp_max_iterations = 0;              ///< active-set iteration cap per solve, 0 = the solver's automatic cap
+  /// The torque rows bound |τ_ff,i| by this fraction of τ_max(q), (0, 1] (not in the paper): the commanded τ adds
+  /// the joint PD and the actuator's lag and the model's errors to τ_ff, so rows at the limit itself leave the
+  /// feedback no headroom and the clamp (and the monitor's sustained-saturation rule) would cut it.
+  double torque_limit_row_fraction = 0.9;
+  double qp_kkt_tolerance = 1e-9;  ///< certificate tolerance of the QP (qp::Settings::kkt_tolerance)
+  int qp_max_iterations = 0;       ///< active-set iteration cap per solve, 0 = the solver's automatic cap
 
   // ---- CoM and inertia of the centroidal model (eq. 1–2, 5; Sec. 5.2) ----
   std::optional<Vec3> com_offset_B;  ///< CoM in B, m; empty: model.com(default pose)
@@ -73,7 +83,18 @@ struct ControllerConfig {
   Vec3 kd_stance{6.0, 6.0, 6.0};        ///< stance joint PD damping, N m s/rad (≥ 0; not in the paper)
   double k_swing = 300.0;               ///< K_sw, swing joint stiffness, N m/rad (> 0, Table 1)
   double d_swing = 6.0;                 ///< D_sw, swing joint damping, N m s/rad (≥ 0, Table 1)
+  /// Swing law (not in the paper as an option). The default scales the feedback by the leg's joint-space inertia
+  /// because K_sw, D_sw on the light shin make a knee loop too fast for a lagging actuator (swing_leg.hpp).
+  SwingGains swing_gains = SwingGains::kInertiaScaled;
+  double swing_bandwidth_rad_s = 25.0;  ///< ω of kInertiaScaled, rad/s, (0, 200] (not in the paper)
+  double swing_damping_ratio = 1.0;     ///< ζ of kInertiaScaled, [0.1, 5] (not in the paper)
+  bool swing_feedforward = true;        ///< add M(q) q̈_ref (inverse dynamics of the swing path) to the swing τ_ff
   double torque_slew_limit_Nm_per_s = 2e4;  ///< |Δτ|/Δt bound per joint, N m/s (> 0; .inf disables)
+  /// Bumpless stance entry (not in the paper): when a leg enters stance (touchdown), the offset between its foot
+  /// and the Sec. 3.1 reference (which follows the *desired* CoM) is latched and faded out with a minimum-jerk
+  /// blend over this time, s (≥ 0; 0 = off). Without it a CoM tracking error (e.g. a 5 % mass error against
+  /// K_pcom,z) makes the just-touched, still unloaded foot's PD drag it along the surface by that error.
+  double stance_entry_blend_s = 2.5;
 
   // ---- faults ----
   int max_fallback_ticks = 50;              ///< consecutive fallback ticks before the halt flag (≥ 1)
@@ -109,5 +130,7 @@ struct ControllerConfig {
 [[nodiscard]] const char* regularization_name(Regularization r) noexcept;
 /// "circumscribed", "inscribed"
 [[nodiscard]] const char* friction_pyramid_name(FrictionPyramid p) noexcept;
+/// "joint_pd", "inertia_scaled"
+[[nodiscard]] const char* swing_gains_name(SwingGains g) noexcept;
 
 }  // namespace steepwalk::control

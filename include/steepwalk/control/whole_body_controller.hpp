@@ -7,8 +7,9 @@
 //   2. at wbc_rate_hz (every tick by default): the desired wrench b (eq. 3–5), the GRF QP (eq. 6–8) on the stance
 //      legs, and the fallback if the QP does not certify its answer;
 //   3. τ_ff = −J_iᵀ f_i on stance legs (eq. 9), the leg's own gravity torques on swing legs;
-//   4. joint PD (eq. 10): stance gains around the closed-form stance references of Sec. 3.1, swing gains K_sw,
-//      D_sw around the caller's swing references;
+//   4. joint PD (eq. 10): stance gains around the closed-form stance references of Sec. 3.1; swing legs by
+//      config.swing_gains around the caller's swing references (swing_leg.hpp: by default the feedback scaled by
+//      the leg's joint-space inertia plus the leg's inverse dynamics M q̈_ref + g as feed-forward);
 //   5. output protection: slew limit against the previous command, then the clamp to τ_max(q).
 //
 // Fallback (issue 3 §1): when the QP ends in anything but qp::Status::kSolved, the tick applies the last certified
@@ -74,6 +75,7 @@ struct ControlInput {
   CentroidalReference desired{};                  ///< x^d_com, ẋ^d, ẍ^d, R^d_b, ω^d, ω̇^d (W)
   JointVector q_swing_ref = JointVector::Zero();  ///< joint references for swing legs (stance entries unused)
   JointVector qd_swing_ref = JointVector::Zero();
+  JointVector qdd_swing_ref = JointVector::Zero();  ///< rad/s², feed-forward of the swing law (swing_leg.hpp)
 };
 
 /// Everything the controller reports per tick. Always fully written by compute().
@@ -168,8 +170,10 @@ class WholeBodyController {
   std::array<bool, kNumLegs> prev_stance_{};
   bool have_prev_stance_ = false;
   std::array<Vec3, kNumLegs> anchor_W_{};
-  std::array<Vec3, kNumLegs> held_f_W_{};       // forces applied at the last WBC update
-  std::array<Vec3, kNumLegs> certified_f_W_{};  // last certified forces
+  std::array<Vec3, kNumLegs> entry_offset_B_{};  // foot − reference at stance entry (stance_entry_blend_s)
+  std::array<double, kNumLegs> entry_age_s_{};   // time since stance entry, s
+  std::array<Vec3, kNumLegs> held_f_W_{};        // forces applied at the last WBC update
+  std::array<Vec3, kNumLegs> certified_f_W_{};   // last certified forces
   std::array<bool, kNumLegs> have_certified_{};
   double wbc_phase_ = 1.0;  // ≥ 1 → run the WBC this tick
   bool have_held_ = false;

@@ -114,10 +114,10 @@ class StaticWalk {
   /// continues with the leg after the last completed step, and walk() may start a new walk) if halted, standing and
   /// without a no-ground event; false (nothing changes) otherwise.
   bool resume() noexcept;
-  /// One tick: writes ctrl.stance, f_min_N, f_max_N, desired, q_swing_ref, qd_swing_ref and walk_direction_W;
-  /// leaves every other field (the estimated state, normals, μ) to the caller. An input with a non-finite time,
-  /// pose, CoM, q, foot position or normal (or μ ≤ 0) advances nothing: the last outputs are repeated and
-  /// counters().invalid_inputs counted (before the first usable input ctrl is left untouched). The first usable
+  /// One tick: writes ctrl.stance, f_min_N, f_max_N, desired, q_swing_ref, qd_swing_ref, qdd_swing_ref and
+  /// walk_direction_W; leaves every other field (the estimated state, normals, μ) to the caller. An input with a
+  /// non-finite time, pose, CoM, q, foot position or normal (or μ ≤ 0) advances nothing: the last outputs are repeated
+  /// and counters().invalid_inputs counted (before the first usable input ctrl is left untouched). The first usable
   /// input resets the walk if reset() was never called.
   void update(const GaitInput& in, control::ControlInput& ctrl) noexcept;
 
@@ -156,8 +156,8 @@ class StaticWalk {
   void start_swing(const GaitInput& in) noexcept;
   void start_load(const GaitInput& in, double f_max_start) noexcept;
   void enter_stand(const GaitInput& in) noexcept;
-  void evaluate_swing(const GaitInput& in, double t, Vec3& p_W, Vec3& v_W) const noexcept;
-  bool swing_joint_reference(const GaitInput& in, const Vec3& p_W, const Vec3& v_W) noexcept;
+  void evaluate_swing(const GaitInput& in, double t, Vec3& p_W, Vec3& v_W, Vec3& a_W) const noexcept;
+  bool swing_joint_reference(const GaitInput& in, const Vec3& p_W, const Vec3& v_W, const Vec3& a_W) noexcept;
   void write_output(double t, control::ControlInput& ctrl) noexcept;
   [[nodiscard]] static bool input_usable(const GaitInput& in) noexcept;
   [[nodiscard]] Vec3 contact_point_W(const GaitInput& in, int leg) const noexcept;
@@ -205,6 +205,7 @@ class StaticWalk {
   bool leg_held_ = false;    // no-ground: the leg stays in the air at held_q_
   model::JointVector q_swing_ref_ = model::JointVector::Zero();
   model::JointVector qd_swing_ref_ = model::JointVector::Zero();
+  model::JointVector qdd_swing_ref_ = model::JointVector::Zero();  // feed-forward of the swing law
   std::array<bool, model::kNumLegs> stance_{true, true, true, true};
   std::array<double, model::kNumLegs> f_min_{};
   std::array<double, model::kNumLegs> f_max_{};

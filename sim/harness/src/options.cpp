@@ -154,6 +154,9 @@ bool stand_with_orientation(sim::Simulator& s, const Mat3& R_WB, double preload_
       return false;
     for (int j = 0; j < 3; ++j) st.q[model::joint_index(leg, j)] = q_leg[j];
   }
+  // The closed-form IK can answer kOk with a non-finite angle right at the edge of the workspace (fine tilt steps
+  // reach it on the 50° plane): that pose is no stand.
+  if (!st.q.allFinite() || !st.p_WB.allFinite()) return false;
   s.reset(st);
   return true;
 }
@@ -162,11 +165,13 @@ bool stand_with_orientation(sim::Simulator& s, const Mat3& R_WB, double preload_
 
 double reset_stand_level(sim::Simulator& s, double preload_m) {
   // The plane's tilt: the rotation taking +z to its normal. The base is tilted by the smallest fraction of it (in
-  // 1/20 steps) for which every foot reaches the plane: level whenever the legs allow (a 15° slope), part-way on
+  // 1/100 steps) for which every foot reaches the plane: level whenever the legs allow (a 15° slope), part-way on
   // a steep one (a single 50° plane cannot be stood on with a level base: its feet would be 0.5 m apart in height).
+  // Fine steps, because on the 50° plane the tilt the legs need (≈ 29°) is close to the controller's attitude bound
+  // (30°): coarser steps would start the robot beyond it.
   const Vec3 n = surface_normal_below(s.contacts().terrain(), Vec3(0.0, 0.0, 10.0));
   const Eigen::AngleAxisd full(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), n));
-  constexpr int kSteps = 20;
+  constexpr int kSteps = 100;
   for (int k = 0; k <= kSteps; ++k) {
     const double fraction = static_cast<double>(k) / kSteps;
     const Mat3 R = Eigen::AngleAxisd(fraction * full.angle(), full.axis()).toRotationMatrix();

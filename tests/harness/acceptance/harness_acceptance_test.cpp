@@ -1,7 +1,6 @@
-// DRAFT — not registered with CMake yet (the walk does not exist; sw_walk answers SW_ERR_NOT_READY until the gait
-// module is composed into the C ABI). The acceptance tests of issue 5 §3, every one judged from the simulator's
-// ground truth by harness::Judge through harness::run_walk (the controller only through its C ABI). Register them
-// with acceptance/CMakeLists.txt.draft (label `acceptance`, Release build) once `steepwalk groove` walks.
+// The acceptance tests of issue 5 §3, every one judged from the simulator's ground truth by harness::Judge through
+// harness::run_walk (the controller only through its C ABI). acceptance/CMakeLists.txt registers the scenarios that
+// pass and lists the others with their numbers.
 //
 // Which scenario runs is chosen by the environment, so that ctest can run the slow walks in parallel (-j2):
 //   STEEPWALK_ACCEPT=<scenario> [STEEPWALK_ACCEPT_SEED=<n>]
@@ -11,6 +10,7 @@
 
 #include <steepwalk/harness/run.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <random>
@@ -91,6 +91,20 @@ BOOST_AUTO_TEST_CASE(groove_50_seeded_truth_perturbations) {
   expect_pass(run(o, "groove50-seed" + std::to_string(seed)));
 }
 
+// The simulator's step (issue 4: 1 substep of 1 ms by default, 2 for margin; docs/performance.md): the 50° groove
+// walk passes at both and ends in the same place, so no verdict depends on the integration step.
+BOOST_AUTO_TEST_CASE(groove_50_at_1_and_2_substeps) {
+  if (scenario() != "groove50-substeps") return;
+  harness::RunOptions o = groove();
+  o.substeps = 1;
+  const harness::RunResult one = run(o, "groove50-substeps1");
+  o.substeps = 2;
+  const harness::RunResult two = run(o, "groove50-substeps2");
+  expect_pass(one);
+  expect_pass(two);
+  BOOST_TEST(std::abs(one.judge.distance_m - two.judge.distance_m) < 0.02);
+}
+
 // Baselines (Sec. 4.2.4): positive controls first, then each fails at 50°: slip first, then fall.
 BOOST_AUTO_TEST_CASE(baselines) {
   const std::string s = scenario();
@@ -148,8 +162,15 @@ BOOST_AUTO_TEST_CASE(single_slope_50_is_detected) {
   o.mu_sim = 1.0;
   o.distance_m = 0.0;
   o.max_time_s = 10.0;
+  // The robot starts where it is held: no level stand reaches a single 50° plane, so the start stand tilts the base
+  // by the least the legs allow (≈ 29°, reported as start_tilt_rad). A fall is then a further 20° from that start
+  // (the absolute 20° bound would end the run at t = 0, before the controller has acted); the verdict stays fail.
+  o.criteria_overrides.max_tilt_deg = 50.0;
   const harness::RunResult r = run(o, "slope50");
   const harness::JudgeReport& g = r.judge;
+  BOOST_TEST_MESSAGE("slope50: start tilt " << r.start_tilt_rad * 180.0 / std::acos(-1.0) << " deg, end "
+                                            << r.end_reason);
+  BOOST_TEST(r.start_tilt_rad * 180.0 / std::acos(-1.0) < 30.0);  // within the controller's attitude bound
   constexpr int kWrenchResidualBit = 7;  // SW_FAULT_WRENCH_RESIDUAL
   BOOST_TEST(g.fault_ticks[kWrenchResidualBit] > 0);
   BOOST_TEST((g.status_degraded > 0 || g.safe_stop));

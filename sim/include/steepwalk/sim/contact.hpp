@@ -21,11 +21,14 @@
 // sticking when the trial force falls back inside the static cone. When contact is lost, s is cleared.
 //
 // Parameters (ContactParameters defaults) and stability: k_n = k_t = 1e5 N/m, b_n = b_t = 300 N s/m. The lightest
-// mass a contact sees is m ≈ 0.25 kg (a lower leg about its knee, I ≈ 0.03 kg m² at 0.34 m); there ω = √(k/m) ≈
-// 630 rad/s and b/m ≈ 1200 1/s, and semi-implicit Euler is stable for h·ω < 2 and h·b/m < 2, i.e. h < 1.6 ms. The
-// simulator's default h = 0.5 ms (2 substeps per 1 ms period) keeps a factor 3 of margin; 1 substep (h = 1 ms)
-// still stands stably (margin 1.6) and is the fast setting of the benchmark. Measured: with b = 1000 N s/m
-// (h·b/m = 4 at 1 ms, 2 at 0.5 ms) the groove stand diverges at 1 and 2 substeps, as the bound predicts.
+// mass a contact sees is m ≈ 0.25 kg (a lower leg about its knee, I ≈ 0.03 kg m² at 0.34 m); there ω² = k/m ≈
+// 4e5 1/s² and c = b/m ≈ 1200 1/s. Semi-implicit Euler on x'' = −ω² x − c x' has the step matrix
+// [[1 − hc, −hω²], [h(1 − hc), 1 − h²ω²]] (trace 2 − hc − h²ω², determinant 1 − hc), so by Jury's test it is
+// stable iff hc < 2 and h²ω² + 2hc < 4: h < 1.36 ms here. The simulator's default is one step per 1 ms control
+// period (h = 1 ms, h²ω² + 2hc = 2.8; MuJoCo's time step in the benchmark is the same 1 ms); `substeps` = 2
+// (h = 0.5 ms, 1.3) buys margin at twice the cost. The 50° groove walk gives the same result at 1 and 2 substeps
+// (docs/performance.md, "Simulator"). Measured: with b = 1000 N s/m (h·c = 4 at 1 ms, 2 at 0.5 ms) the groove
+// stand diverges at 1 and 2 substeps, as the bound predicts.
 // HyQ's standing load (~210 N per foot) penetrates ~2 mm.
 // Everything after construction is noexcept and allocation-free.
 #pragma once
@@ -118,7 +121,10 @@ inline constexpr int kMaxExtraForces = 16;
 
 /// One semi-implicit Euler step of h seconds with contact forces computed at the step's start (positions and
 /// velocities of s) plus `extra` forces, joint torques tau (n_j) and the passive joint forces of dyn.options().
+/// kinematics_current: the caller guarantees that dyn's last kinematic pass was made on exactly this s (the
+/// simulator keeps that invariant between periods), so the step skips its own first pass; after the step,
+/// dyn holds the kinematics of the state at the step's start, not of the new s.
 void contact_euler_step(Dynamics& dyn, ContactModel& contacts, State& s, const JointVec& tau,
-                        std::span<const ExternalForce> extra, double h) noexcept;
+                        std::span<const ExternalForce> extra, double h, bool kinematics_current = false) noexcept;
 
 }  // namespace steepwalk::sim

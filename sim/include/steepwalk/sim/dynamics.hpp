@@ -224,6 +224,7 @@ class Dynamics {
   std::array<Vec6, kMaxBodies> v_{};
   std::array<Vec6, kMaxBodies> c_{};       // velocity-product acceleration v × S q̇
   std::array<Vec6, kMaxBodies> S_{};       // motion subspace of the body's joint
+  std::array<int, kMaxBodies> axis_k_{};   // k when the joint axis is exactly the unit vector e_k, else −1
   std::array<Mat6, kMaxBodies> IA_{};
   std::array<Vec6, kMaxBodies> pA_{};
   std::array<Vec6, kMaxBodies> U_{};

@@ -1,7 +1,7 @@
 // steepwalk::sim::Simulator — HyQ on a Terrain: joint torques in, sw_sensors out, ground truth for the judges.
 //
 // One step(tau) is one 1 ms control period (SimulatorOptions::control_period_s) made of `substeps` semi-implicit
-// Euler substeps (default 2, h = 0.5 ms: the contact model's stability bound is h < 1.6 ms, contact.hpp).
+// Euler substeps (default 1, h = 1 ms: the contact model's stability bound is h < 1.36 ms, contact.hpp).
 // In each substep: the commanded torques, clamped to the model's torque limits (switchable off), drive a
 // first-order lag τ̇_a = (τ_c − τ_a)/T (hydraulic torque loop, T = 5 ms default, an assumption; exact
 // exponential update per substep), contact forces are computed at the substep's start, and the state advances.
@@ -53,7 +53,7 @@ struct SensorNoise {
 
 struct SimulatorOptions {
   double control_period_s = 1e-3;
-  int substeps = 2;
+  int substeps = 1;
   DynamicsOptions dynamics{};
   ContactParameters contact{};
   bool torque_limits = true;

@@ -78,14 +78,26 @@ struct Transform {
   /// I' = blkdiag(Eᵀ) I blkdiag(E) = [A B; Bᵀ C] and X = blkdiag(E)·[1 0; −r× 1], the result is
   /// [A + r×Bᵀ − (B + r×C) r×, B + r×C; Bᵀ − C r×, C].
   [[nodiscard]] Mat6 transform_inertia_to_parent(const Mat6& I) const noexcept {
-    // (No named copy of Eᵀ: g++ 12 -O1 reports a false -Wmaybe-uninitialized on it.)
-    const Mat3 A = E.transpose() * (I.topLeftCorner<3, 3>() * E);
-    const Mat3 B = E.transpose() * (I.topRightCorner<3, 3>() * E);
-    const Mat3 C = E.transpose() * (I.bottomRightCorner<3, 3>() * E);
-    const Mat3 rx = skew(r);
-    const Mat3 B2 = B + rx * C;
+    // Every product is a fixed-size lazy (coefficient-wise, fully unrolled) product on named 3×3 temporaries:
+    // nested products of blocks otherwise go through Eigen's general small-matrix product kernel, which costs
+    // several times more here (this is the inner loop of the simulator's ABA). The products with r× are taken
+    // column by column as cross products: (r× M).col(j) = r × M.col(j) and M r× = −(r× Mᵀ)ᵀ. (No named copy of
+    // Eᵀ: g++ 12 -O1 reports a false -Wmaybe-uninitialized on it.)
+    const Mat3 IA = I.topLeftCorner<3, 3>();
+    const Mat3 IB = I.topRightCorner<3, 3>();
+    const Mat3 IC = I.bottomRightCorner<3, 3>();
+    const Mat3 A = E.transpose().lazyProduct(Mat3(IA.lazyProduct(E)));
+    const Mat3 B = E.transpose().lazyProduct(Mat3(IB.lazyProduct(E)));
+    const Mat3 C = E.transpose().lazyProduct(Mat3(IC.lazyProduct(E)));
+    Mat3 B2 = B;  // B + r× C
+    for (int j = 0; j < 3; ++j) B2.col(j) += r.cross(C.col(j));
+    Mat3 top_left = A;  // A + r× Bᵀ − B2 r× = A + r× Bᵀ + (r× B2ᵀ)ᵀ
+    for (int j = 0; j < 3; ++j) {
+      top_left.col(j) += r.cross(Vec3(B.row(j).transpose()));
+      top_left.row(j) += r.cross(Vec3(B2.row(j).transpose())).transpose();
+    }
     Mat6 out;
-    out.topLeftCorner<3, 3>() = A + rx * B.transpose() - B2 * rx;
+    out.topLeftCorner<3, 3>() = top_left;
     out.topRightCorner<3, 3>() = B2;
     out.bottomLeftCorner<3, 3>() = B2.transpose();
     out.bottomRightCorner<3, 3>() = C;

@@ -22,7 +22,7 @@ struct StandConfig {
   double kp_Nm_rad = 3000.0;
   double kd_Nm_s_rad = 30.0;
   std::uint64_t seed = 1;
-  int substeps = 2;
+  int substeps = 1;          ///< as SimulatorOptions
   std::string log_path;      ///< CSV log when not empty (100 Hz)
   bool progress = false;     ///< progress bar on stderr for runs longer than a few seconds of wall time
 };

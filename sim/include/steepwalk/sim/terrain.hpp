@@ -60,6 +60,8 @@ class Terrain {
   Vec3 normal_ = Vec3::UnitZ();  // plane
   double offset_ = 0.0;          // plane: n·p = offset
   double angle_ = 0.0;           // groove/incline angle
+  double sin_angle_ = 0.0;       // groove: sin and cos of angle_, made once (query() runs per sphere and substep)
+  double cos_angle_ = 1.0;
   double length_ = 0.0;          // groove length; box length
   Vec3 box_min_ = Vec3::Zero();  // box step
   Vec3 box_max_ = Vec3::Zero();

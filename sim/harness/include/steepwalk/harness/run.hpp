@@ -74,7 +74,7 @@ struct RunOptions {
   double normal_error_deg = 0.0;    ///< rotation of the controller's normals about the groove axis
   NormalErrorMode normal_error_mode = NormalErrorMode::kSteeper;
   TruthPerturbation truth{};
-  int substeps = 2;                 ///< simulator substeps per 1 ms
+  int substeps = 1;                 ///< simulator substeps per 1 ms (the simulator's default)
   std::string output_dir;           ///< CSV logs + summary.json here; empty: no files
   double log_rate_hz = 100.0;
   JudgeCriteria criteria_overrides{};  ///< thresholds (distance and μ are filled from the options)

@@ -20,7 +20,7 @@ Vec3 surface_normal_below(const sim::Terrain& terrain, const Vec3& p_W) noexcept
 
 /// Stand on a planar terrain with the base as level as the legs allow: base above the origin, feet at the default
 /// pose's x and y placed by IK on the surface below, pressed preload_m into it; the base is tilted towards the
-/// plane's own inclination by the smallest of 0, 1/20, …, 1 of it for which every foot has an IK solution within
+/// plane's own inclination by the smallest of 0, 1/100, …, 1 of it for which every foot has an IK solution within
 /// the joint limits. Returns the base tilt used (rad), or −1 (simulator unchanged) if none works.
 double reset_stand_level(sim::Simulator& simulator, double preload_m = 2e-3);
 
