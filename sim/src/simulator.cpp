@@ -3,6 +3,8 @@
 #include "steepwalk/sim/integrator.hpp"
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -58,8 +60,8 @@ Simulator::Simulator(const model::HyqModel& m, const Terrain& terrain, const Sim
 Simulator::~Simulator() { close_log(); }
 
 void Simulator::reset(const State& s) {
-  if (s.q.size() != tree_.num_joints() || s.u.size() != tree_.num_dofs() || !s.p_WB.allFinite() ||
-      !s.q.allFinite() || !s.u.allFinite() || !s.quat_WB.coeffs().allFinite() || s.quat_WB.norm() < 1e-9)
+  if (s.q.size() != tree_.num_joints() || s.u.size() != tree_.num_dofs() || !s.p_WB.allFinite() || !s.q.allFinite() ||
+      !s.u.allFinite() || !s.quat_WB.coeffs().allFinite() || s.quat_WB.norm() < 1e-9)
     fail("reset: the state must be finite and sized for HyQ (12 joints, 18 velocities)");
   state_ = s;
   state_.quat_WB.normalize();
@@ -242,8 +244,8 @@ void Simulator::sense(const Vec6& udot_last) noexcept {
   const Vec3 w_B = state_.u.head<3>();
   const Vec3 v_B = state_.u.segment<3>(3);
   // Specific force of the base origin in B: classical acceleration v̇_B + ω × v_B minus gravity.
-  const Vec3 acc = Vec3(udot_last.tail<3>()) + w_B.cross(v_B) -
-                   state_.quat_WB.conjugate() * options_.dynamics.gravity_W;
+  const Vec3 acc =
+      Vec3(udot_last.tail<3>()) + w_B.cross(v_B) - state_.quat_WB.conjugate() * options_.dynamics.gravity_W;
   for (int k = 0; k < 3; ++k) {
     m.base_gyro_B[k] = w_B[k] + c.gyro_bias[k] + noise(c.gyro_rad_s);
     m.base_acc_B[k] = acc[k] + c.acc_bias[k] + noise(c.acc_m_s2);
@@ -276,20 +278,36 @@ void Simulator::close_log() noexcept {
 }
 
 void Simulator::write_log_row() noexcept {
+  // std::to_chars with a precision formats exactly as printf's %.Ng / %.Nf, for a fraction of glibc's fprintf cost
+  // (the row is 79 numbers, written every 10 ticks at 100 Hz); one fwrite per row.
+  std::array<char, 4096> buf;
+  char* p = buf.data();
+  char* const end = buf.data() + buf.size();
+  const auto put = [&](double v, std::chars_format fmt, int precision) {
+    if (p != buf.data() && p < end) *p++ = ',';
+    const std::to_chars_result r = std::to_chars(p, end, v, fmt, precision);
+    if (r.ec == std::errc{}) p = r.ptr;
+  };
+  const auto g9 = [&](double v) { put(v, std::chars_format::general, 9); };
   const State& s = state_;
   const Vec3 v_W = s.quat_WB * Vec3(s.u.segment<3>(3));
-  std::fprintf(log_, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", time_, s.p_WB.x(),
-               s.p_WB.y(), s.p_WB.z(), s.quat_WB.w(), s.quat_WB.x(), s.quat_WB.y(), s.quat_WB.z(), v_W.x(), v_W.y(),
-               v_W.z(), s.u[0], s.u[1], s.u[2]);
-  for (int j = 0; j < model::kNumJoints; ++j) std::fprintf(log_, ",%.9g", s.q[j]);
-  for (int j = 0; j < model::kNumJoints; ++j) std::fprintf(log_, ",%.9g", s.u[6 + j]);
-  for (int j = 0; j < model::kNumJoints; ++j) std::fprintf(log_, ",%.9g", tau_cmd_[j]);
-  for (int j = 0; j < model::kNumJoints; ++j) std::fprintf(log_, ",%.9g", tau_applied_[j]);
+  put(time_, std::chars_format::fixed, 6);
+  for (double v : {s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.quat_WB.w(), s.quat_WB.x(), s.quat_WB.y(), s.quat_WB.z(),
+                   v_W.x(), v_W.y(), v_W.z(), s.u[0], s.u[1], s.u[2]})
+    g9(v);
+  for (int j = 0; j < model::kNumJoints; ++j) g9(s.q[j]);
+  for (int j = 0; j < model::kNumJoints; ++j) g9(s.u[6 + j]);
+  for (int j = 0; j < model::kNumJoints; ++j) g9(tau_cmd_[j]);
+  for (int j = 0; j < model::kNumJoints; ++j) g9(tau_applied_[j]);
   for (model::Leg leg : model::kAllLegs) {
     const Vec3 f = foot_force_W(leg);
-    std::fprintf(log_, ",%.9g,%.9g,%.9g,%.9g", f.x(), f.y(), f.z(), foot_slip_m(leg));
+    g9(f.x());
+    g9(f.y());
+    g9(f.z());
+    g9(foot_slip_m(leg));
   }
-  std::fprintf(log_, "\n");
+  if (p < end) *p++ = '\n';
+  std::fwrite(buf.data(), 1, static_cast<std::size_t>(p - buf.data()), log_);
 }
 
 }  // namespace steepwalk::sim

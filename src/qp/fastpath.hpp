@@ -124,8 +124,8 @@ KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const do
   }
   const double stat = res.cwiseAbs().maxCoeff();
   const double z_norm = zv.cwiseAbs().maxCoeff();
-  const double stat_scale =
-      std::max(std::max(hx.cwiseAbs().maxCoeff(), gv.cwiseAbs().maxCoeff()), std::max(cty.cwiseAbs().maxCoeff(), z_norm));
+  const double stat_scale = std::max(std::max(hx.cwiseAbs().maxCoeff(), gv.cwiseAbs().maxCoeff()),
+                                     std::max(cty.cwiseAbs().maxCoeff(), z_norm));
   const double x_norm = xv.cwiseAbs().maxCoeff();
   const double yz_norm = std::max(z_norm, yv.cwiseAbs().maxCoeff());
   const double cx_norm = cx.cwiseAbs().maxCoeff();
@@ -544,8 +544,8 @@ class FastPath {
   int q_ = 0;
   std::int8_t in_w_[N + M] = {};
   double inv_norm_[M] = {};
-  double cx_[M] = {};  // C x_ as of the last most_violated()
-  int eq_list_[N + M] = {};  // the equalities found by clean_input()
+  double cx_[M] = {};          // C x_ as of the last most_violated()
+  int eq_list_[N + M] = {};    // the equalities found by clean_input()
   double lo_eff_[N + M] = {};  // bounds of rows then variables, absent ones as ∓inf (clean_input())
   double hi_eff_[N + M] = {};
   int eq_count_ = 0;

@@ -206,8 +206,28 @@ struct Solver<MaxN, MaxM>::Workspace {
   Workspace(int max_n_in, int max_m_in, const Settings& s) : settings(s), max_n(max_n_in), max_m(max_m_in) {
     const Index nn = max_n, mm = max_m;
     for (Mat* mat : {&L, &J, &R, &A}) mat->setZero(nn, nn);
-    for (VecN* v : {&x, &xk, &xbest, &zstep, &d, &r, &u, &ubest, &w1, &wg, &ctmp, &hx, &geff, &nvec, &zmul, &dxs, &dus,
-                    &act_sigma, &act_sigma_best, &act_sigma_alt, &xalt, &ualt}) {
+    for (VecN* v : {&x,
+                    &xk,
+                    &xbest,
+                    &zstep,
+                    &d,
+                    &r,
+                    &u,
+                    &ubest,
+                    &w1,
+                    &wg,
+                    &ctmp,
+                    &hx,
+                    &geff,
+                    &nvec,
+                    &zmul,
+                    &dxs,
+                    &dus,
+                    &act_sigma,
+                    &act_sigma_best,
+                    &act_sigma_alt,
+                    &xalt,
+                    &ualt}) {
       v->setZero(nn);
     }
     for (VecM* v : {&cx, &inv_norm, &ymul}) v->setZero(mm);
