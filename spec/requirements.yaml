@@ -1958,3 +1958,132 @@ requirements:
     source: solver.hpp ("the answer equals a cold start's"); fuzz findings illcond_warm_face_retry_cold and semidefinite_warm_ray_retry_cold (fuzz/corpus/fuzz_qp/).
     verification: "test: the fuzz replay corpus holds both inputs; the fuzz target asserts that cold solved implies warm solved."
     tests: [fuzz_qp_regression]
+
+  # Requirements from helper "walk5" (the controller's torque-limit model; the 15° uphill walk; IDs SW-GAIT-120 … 139,
+  # SW-HARN-130 … 139, SW-ABI-120 … 129). To be merged into spec/requirements.yaml by the lead.
+  - id: SW-ABI-120
+    statement: >-
+      The sw_create configuration has a `model` section whose key `torque_limit_model` (urdf | lever | none, default
+      urdf) selects the joint-torque limits of the controller's own robot model, and `cylinder_force_max_N` (0, 1e6]
+      (default 3333 N) the lever model's F_max; every user of τ_max(q) in the controller (torque rows of the GRF QP, the
+      command clamp and its saturation flags, the damping-only clamp, telemetry_ext.tau_max_Nm) uses it. An unknown key,
+      an unknown model name, a non-scalar or a value out of range makes sw_create return NULL with a message naming
+      model.<key>; so does a top-level key given twice (it would silently replace the first).
+    source: "issue 5 §3 (60° groove with the limits off, 50° with the lever model): a real robot's controller knows its actuators"
+    verification: "test: abi_misuse model_torque_limit_key_and_its_bad_values (bad values and a duplicate section rejected by name; tau_max of the clamp is 150 N m for urdf and the default, ≥ 1e4 for none, the lever arm's for lever and scales with F_max)"
+    tests: [abi_misuse]
+  - id: SW-HARN-130
+    statement: >-
+      harness::run_walk writes the run's torque-limit mode into the controller's sw_create file (model.torque_limit_model:
+      none for --torque-limits off, lever for lever; the default urdf otherwise), so the controller bounds its torques by
+      the limits of the actuators the simulated robot has.
+    source: "issue 5 §3; docs/groove.md (--torque-limits)"
+    verification: "test: harness_stand the_torque_limit_mode_reaches_the_controller (controller.yaml per mode; a colliding model section fails creation); harness_accept_groove60-limits-off walks with the controller's limits off; harness_accept_groove50-lever reports the lever walk"
+    tests: [harness_stand, harness_accept_groove60-limits-off, harness_accept_groove50-lever]
+  - id: SW-HARN-131
+    statement: >-
+      Acceptance: the 60° groove with the torque limits off (simulator and controller), 2.5 m, passes every criterion of
+      the judge (the paper's simulation result).
+    source: "issue 5 §3 (60° groove: with torque limits off it walks)"
+    verification: "test: ctest -L acceptance, harness_accept_groove60-limits-off"
+    tests: [harness_accept_groove60-limits-off]
+  - id: SW-GAIT-120
+    statement: >-
+      Every CoM height target of the walk (the load's h_d above the feet's mean foot-centre height, eq. 12, and each
+      move-CoM target) is the highest height, in 5 mm steps down to 0.25 m below it, at which every stance foot's
+      Sec. 3.1 reference moved reach_margin_m (default 0.05 m, [0, 0.2], 0 = off) further from and closer to its hip
+      stays within the leg's workspace and joint limits; on flat ground the target stays h_d.
+    source: "issue 5 §3 (15° uphill with the base level): docs/gait.md, Height on a slope"
+    verification: "test: gait_unit height_keeps_every_stance_leg_a_reach_margin_on_a_slope (flat: unchanged; 15° plane: h_d leaves a hind leg without margin, the result keeps it and 5 mm higher does not; margin 0 off; bad value rejected); harness_accept_uphill15 (the walk it makes possible)"
+    tests: [gait_unit, harness_accept_uphill15]
+  - id: SW-GAIT-121
+    statement: >-
+      The swing target is stepLoff along the walking direction on the foot's surface plane from the point of that plane
+      right below the hip along gravity (not from the hip's own coordinate along the tilted direction), so that on a
+      slope rising along the walk the footholds keep their horizontal place under the hips; on the groove walls and on
+      flat ground both readings are the same.
+    source: "paper Sec. 3.3 (stepL = stepLoff forward w.r.t. the hip); docs/gait.md, Height on a slope"
+    verification: "test: gait_unit swing_target_is_step_length_from_below_the_hip_on_a_slope (foothold stepLoff·cos θ ahead of the hip horizontally, on the plane; the hip's own t-coordinate would be > 0.1 m further); harness_accept_uphill15"
+    tests: [gait_unit, harness_accept_uphill15]
+  - id: SW-HARN-132
+    statement: >-
+      Acceptance: a 15° slope rising in the walking direction, base kept horizontal, 2 m: passes every criterion of the
+      judge.
+    source: "issue 5 §3 (a 15° slope uphill in the walking direction, 2 m: pass)"
+    verification: "test: ctest -L acceptance, harness_accept_uphill15"
+    tests: [harness_accept_uphill15]
+
+  # Requirements of helper walk4 (issue 5 §3, slope-estimate error), for the lead to merge into spec/requirements.yaml.
+  - id: SW-CTRL-120
+    statement: >-
+      The GRF QP offers the diamond friction pyramid (friction_pyramid: diamond): per contact the four rows
+      (±t₁ ± t₂ − μn)ᵀf ≤ 0, i.e. |f·t₁| + |f·t₂| ≤ μ f_n, with the same row count as eq. 8 (so the fixed-size 12×20
+      and 9×15 solvers still apply); every certified force lies inside the round cone |f_t| ≤ μ f_n of eq. 7 while μ
+      stays available in full along t₁ (the walk) and t₂ (the wall's slope). The cone margin, the fallback projection
+      and the gait's support region (pyramid_edges) use the same pyramid. Not the default (the circumscribed pyramid
+      of eq. 8 stays): the diamond makes the seeded 50° walks torque-limited (docs/groove.md).
+    source: "paper eq. 7–8; Sec. 4.2.1 (μ = 0.5 against the estimated 1 gives the tolerance to normal errors only if the forces stay inside the round cone of μ)"
+    verification: "test: the built rows of the groove scene; the round cone on the groove stand and over random scenes (RapidCheck, all three pyramids); the YAML key and its error message"
+    tests: [control_groove, control_grf_properties, control_config, control_normal_error]
+  - id: SW-CTRL-121
+    statement: >-
+      The controller key walk_tangent_weight κ (≥ 0; default 0, an opt-in) adds κ t₁t₁ᵀ to each contact's block of the
+      regulariser W of eq. 6 when the torque rows are on (torque_limit_constraints; without them W stays the paper's,
+      its only torque protection): a soft penalty on the along-walk friction component, which torque minimisation uses to
+      save torque and which takes the force towards the circumscribed pyramid's corners (35° off the normal). It
+      leaves the rows (feasible set, torque rows) unchanged; on the groove with the normals 18° off (believed 32°)
+      the largest |f·t₁|/f_n of the stand and the 3-foot stances does not grow with it.
+    source: "paper Sec. 4.2.1 (tolerance to slope-estimation errors of up to 18°), Sec. 5.4 (forces away from the cone boundaries); issue 5 §3"
+    verification: "test: the W block is exactly the regulariser plus κ t₁t₁ᵀ; the t₁ share with κ = 0 and 0.5 for force_norm and torque_min; the key's default, parsing and range; the diamond pyramid's round-cone bound at δ = −18…18°"
+    tests: [control_normal_error, control_config, harness_accept_normal-error-18-tangent-weight]
+  - id: SW-CTRL-122
+    statement: >-
+      Static analysis of the +18° case: at the paper's stand pose in the 50° groove, the smallest uniform fraction of
+      HyQ's joint torque limits for which some CoM position in a 3-foot support triangle admits forces inside the
+      believed cones (μ 0.5) with a wrench residual within 1 % of the weight is below the torque rows' 0.9 at the true
+      50° and above 1 (the full 150 N m) at a believed 68°, for the circumscribed pyramid (the most permissive) and so
+      for every pyramid inside it.
+    source: "issue 5 §3 (the +18° case); brief walk4 (show with numbers if +18° is impossible under 150 N m)"
+    verification: "analysis as a test: bisection on the torque-row fraction over a barycentric CoM grid and at the gait's CoM target, believed 50–68°"
+    tests: [control_normal_error]
+  - id: SW-HARN-120
+    statement: >-
+      Acceptance (issue 5 §3): with the controller's normals turned 18° towards the vertical ("steeper" mode with
+      δ = −18°: the controller believes 32° walls) HyQ walks the 50° groove 2.5 m and passes every judge criterion
+      with the controller's walk_tangent_weight set to 0.05 (SW-CTRL-121; an opt-in: the default controller, κ = 0,
+      passes −14° and slips 5.4 cm at −18°).
+    source: "issue 5 §3 (slope-estimate error); paper Sec. 4.2.1"
+    verification: "test: the acceptance walk normal-error-18-tangent-weight, judged from the simulator's ground truth"
+    tests: [harness_accept_normal-error-18-tangent-weight]
+
+  # Requirements drafted by helper "qp4": the block pattern of C on the fixed-size fast path (src/qp/fastpath.hpp,
+  # issue 2 §4). IDs SW-QP-120..139.
+  - id: SW-QP-120
+    statement: >-
+      On every solve the fast path of Solver<12, 20> / Solver<9, 15> tests C exactly for the per-foot block pattern
+      (BlockPattern<N, M>: N/3 blocks of 3 columns and M/(N/3) rows; every entry outside the blocks is ±0, tested as
+      Σ|C_kj| over those entries == 0, so the smallest subnormal, a NaN or an inf breaks it). With the pattern, the
+      violation scan's C x and the row norms run over the blocks only, and the answer (x, y, z, the
+      objective, the four certificate residuals, the active set and the iteration count) is bit for bit the answer
+      of the dense loops; on grf-groove-dev.qp the pattern is found in every problem.
+    source: >-
+      issue 2 §4 (instruction targets, certificate included; the fast path stays general for its size: nothing is
+      assumed about C, the pattern is verified on each solve and the skipped terms are exact zeros)
+    verification: >-
+      test — qp_solver_fastpath cases block_loops_equal_dense_loops_on_grf_file (both sizes, cold and warm, block
+      loops vs FastPath::set_use_block_pattern(false), bitwise comparison) and block_pattern_test_is_exact (−0 keeps
+      the pattern and the answer; denorm_min breaks it and the general path's answer results; NaN/inf outside the
+      blocks → invalid-input from the general path naming C(k,j))
+    tests: [qp_solver_fastpath]
+  - id: SW-QP-121
+    statement: >-
+      A problem of the fast-path size whose C has no block pattern (non-zeros in every entry outside the foot blocks)
+      stays on the fast path with the dense loops: on 40 densified random GRF-like problems per size, cold and warm,
+      the fast path takes at least 90 % of the solves, every answer is kSolved with ‖x_fast − x_general‖∞ ≤
+      1e-9·(1 + ‖x_general‖∞), and each residual of its certificate is within 1e-13 of kkt_residuals() evaluated on
+      its own (x, y, z).
+    source: >-
+      issue 2 §4 ("the fast path stays general for its size and produces the same certificate")
+    verification: >-
+      test — qp_solver_fastpath case dense_c_takes_dense_loops (FastPath::blocked() is false on each problem)
+    tests: [qp_solver_fastpath]

@@ -123,6 +123,7 @@ const std::vector<Field<gait::GaitConfig>>& gait_fields() {
       {"target_check_residual", &C::target_check_residual},
       {"target_move_fraction", &C::target_move_fraction},
       {"target_max_moves", &C::target_max_moves},
+      {"reach_margin_m", &C::reach_margin_m},
   };
   return f;
 }
@@ -153,6 +154,32 @@ const std::vector<Field<control::BaselineGains>>& baseline_fields() {
   return f;
 }
 
+void load_model(const YAML::Node& node, ModelConfig& out) {
+  if (!node.IsMap()) bad("model", node, "a mapping of keys");
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.as<std::string>();
+    const YAML::Node v = it->second;
+    if (key == "torque_limit_model") {
+      const std::string name = v.IsScalar() ? v.as<std::string>() : "";
+      if (name == "urdf") {
+        out.torque_limit_model = TorqueLimitAssumption::kUrdf;
+      } else if (name == "lever") {
+        out.torque_limit_model = TorqueLimitAssumption::kLever;
+      } else if (name == "none") {
+        out.torque_limit_model = TorqueLimitAssumption::kNone;
+      } else {
+        bad("model.torque_limit_model", v, "one of urdf, lever, none");
+      }
+    } else if (key == "cylinder_force_max_N") {
+      if (!v.IsScalar() || !YAML::convert<double>::decode(v, out.cylinder_force_max_N))
+        bad("model.cylinder_force_max_N", v, "a number");
+    } else {
+      throw std::invalid_argument("sw_create config: unknown key 'model." + key +
+                                  "'; known keys of 'model': torque_limit_model, cylinder_force_max_N");
+    }
+  }
+}
+
 void positive(const std::string& key, double v) {
   if (!(v > 0.0) || !std::isfinite(v)) {
     std::ostringstream s;
@@ -173,6 +200,53 @@ void in_section(const char* section, F&& f) {
 
 }  // namespace
 
+const char* torque_limit_assumption_name(TorqueLimitAssumption a) noexcept {
+  switch (a) {
+    case TorqueLimitAssumption::kUrdf:
+      return "urdf";
+    case TorqueLimitAssumption::kLever:
+      return "lever";
+    case TorqueLimitAssumption::kNone:
+      return "none";
+  }
+  return "unknown";
+}
+
+void ModelConfig::validate() const {
+  if (torque_limit_model != TorqueLimitAssumption::kUrdf && torque_limit_model != TorqueLimitAssumption::kLever &&
+      torque_limit_model != TorqueLimitAssumption::kNone) {
+    throw std::invalid_argument(
+        "sw_create config: model.torque_limit_model = " + std::to_string(static_cast<int>(torque_limit_model)) +
+        " is not one of urdf, lever, none");
+  }
+  if (!std::isfinite(cylinder_force_max_N) || !(cylinder_force_max_N > 0.0) || cylinder_force_max_N > 1e6) {
+    std::ostringstream s;
+    s << "sw_create config: model.cylinder_force_max_N = " << cylinder_force_max_N
+      << " is out of range; allowed: (0, 1e6]";
+    throw std::invalid_argument(s.str());
+  }
+}
+
+model::ModelParameters ModelConfig::parameters() const {
+  model::ModelParameters p = model::ModelParameters::hyq();
+  p.cylinder_force_max_N = cylinder_force_max_N;
+  switch (torque_limit_model) {
+    case TorqueLimitAssumption::kUrdf:
+      p.torque_limit_model = model::TorqueLimitModel::kUrdfConstant;
+      break;
+    case TorqueLimitAssumption::kLever:
+      p.torque_limit_model = model::TorqueLimitModel::kLeverArm;
+      break;
+    case TorqueLimitAssumption::kNone:
+      // The constant model with an effort no walk reaches: every user of τ_max (rows, clamp, saturation flags,
+      // damping command) then sees actuators without a limit.
+      p.torque_limit_model = model::TorqueLimitModel::kUrdfConstant;
+      for (model::LegParameters& lp : p.legs) lp.effort_limit_Nm = model::Vec3::Constant(kUnlimitedTorqueNm);
+      break;
+  }
+  return p;
+}
+
 void AbiConfig::validate() const {
   in_section("controller", [&] { controller.validate(); });
   in_section("estimator", [&] { estimator.validate(); });
@@ -183,6 +257,7 @@ void AbiConfig::validate() const {
   positive("baseline.kp_low", baseline_gains.kp_low);
   positive("baseline.kd_low", baseline_gains.kd_low);
   positive("damping", damping_Nm_s_per_rad);
+  model.validate();
 }
 
 AbiConfig AbiConfig::from_yaml_string(std::string_view yaml) {
@@ -198,8 +273,13 @@ AbiConfig AbiConfig::from_yaml_string(std::string_view yaml) {
     return c;
   }
   if (!root.IsMap()) throw std::invalid_argument("sw_create config: the document must be a mapping of sections");
+  std::vector<std::string> seen;
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string key = it->first.as<std::string>();
+    // A repeated section would silently replace the first one (e.g. a harness-written `model:` and the operator's).
+    for (const std::string& k : seen)
+      if (k == key) throw std::invalid_argument("sw_create config: duplicate key '" + key + "'");
+    seen.push_back(key);
     const YAML::Node v = it->second;  // a copy: the iterator hands out a temporary pair
     if (key == "variant") {
       if (!v.IsScalar() || !control::parse_variant(v.as<std::string>(), c.variant))
@@ -216,9 +296,11 @@ AbiConfig AbiConfig::from_yaml_string(std::string_view yaml) {
       load_gait(v, c.gait);
     } else if (key == "baseline") {
       load_section(v, "baseline", baseline_fields(), c.baseline_gains);
+    } else if (key == "model") {
+      load_model(v, c.model);
     } else {
       throw std::invalid_argument("sw_create config: unknown key '" + key +
-                                  "'; known: variant, damping, controller, estimator, safety, gait, baseline");
+                                  "'; known: variant, damping, controller, estimator, safety, gait, baseline, model");
     }
   }
   c.validate();

@@ -40,8 +40,8 @@ std::uint32_t map_controller_faults(std::uint32_t f) noexcept {
 
 Controller::Controller(const AbiConfig& config)
     : config_(config),
-      model_(),
-      wbc_((config.validate(), config.controller), model_),
+      model_((config.validate(), config.model.parameters())),
+      wbc_(config.controller, model_),
       estimator_(config.estimator, model_),
       safety_(config.safety, model_),
       gait_(config.controller, config.gait, model_) {

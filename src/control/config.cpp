@@ -163,8 +163,11 @@ const std::vector<std::pair<std::string, Setter>>& setters() {
          const std::string s = as_string(k, n);
          if (s == "circumscribed") c.friction_pyramid = FrictionPyramid::kCircumscribed;
          else if (s == "inscribed") c.friction_pyramid = FrictionPyramid::kInscribed;
-         else fail(k, s, "one of circumscribed, inscribed");
+         else if (s == "diamond") c.friction_pyramid = FrictionPyramid::kDiamond;
+         else fail(k, s, "one of circumscribed, inscribed, diamond");
        }},
+      {"walk_tangent_weight",
+       [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.walk_tangent_weight = as_double(k, n); }},
       {"f_min_N", [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.f_min_N = as_double(k, n); }},
       {"f_max_mass_multiple",
        [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.f_max_mass_multiple = as_double(k, n); }},
@@ -269,6 +272,8 @@ const char* friction_pyramid_name(FrictionPyramid p) noexcept {
       return "circumscribed";
     case FrictionPyramid::kInscribed:
       return "inscribed";
+    case FrictionPyramid::kDiamond:
+      return "diamond";
   }
   return "unknown";
 }
@@ -297,8 +302,10 @@ void ControllerConfig::validate() const {
   check_vec<3>("torque_weights", torque_weights, kPositive);
   check("normal_alignment_kt1", normal_alignment_kt1, kPositive);
   check("normal_alignment_kt2", normal_alignment_kt2, kPositive);
-  if (static_cast<int>(friction_pyramid) < 0 || static_cast<int>(friction_pyramid) > 1)
-    fail("friction_pyramid", std::to_string(static_cast<int>(friction_pyramid)), "one of circumscribed, inscribed");
+  if (static_cast<int>(friction_pyramid) < 0 || static_cast<int>(friction_pyramid) > 2)
+    fail("friction_pyramid", std::to_string(static_cast<int>(friction_pyramid)),
+         "one of circumscribed, inscribed, diamond");
+  check("walk_tangent_weight", walk_tangent_weight, kNonNegative);
   check("f_min_N", f_min_N, kNonNegative);
   check("f_max_mass_multiple", f_max_mass_multiple, kPositive);
   check("qp_kkt_tolerance", qp_kkt_tolerance, Range{0.0, 1e-3, true, false});

@@ -50,27 +50,54 @@ double pyramid_mu(double mu, FrictionPyramid pyramid) noexcept {
   return pyramid == FrictionPyramid::kInscribed ? mu / std::numbers::sqrt2 : mu;
 }
 
-double contact_margin(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
-                      const Vec3& f_W) noexcept {
+std::array<Vec3, kPyramidRows> pyramid_rows(const Vec3& normal_W, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
+                                            FrictionPyramid pyramid) noexcept {
+  const Vec3 mn = mu_eff * normal_W;
+  if (pyramid == FrictionPyramid::kDiamond)
+    return {t1_W + t2_W - mn, t1_W - t2_W - mn, -t1_W + t2_W - mn, -t1_W - t2_W - mn};
+  return {t1_W - mn, t2_W - mn, -t2_W - mn, -t1_W - mn};
+}
+
+std::array<Vec3, kPyramidRows> pyramid_edges(const Vec3& normal_W, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
+                                             FrictionPyramid pyramid) noexcept {
+  if (pyramid == FrictionPyramid::kDiamond)
+    return {normal_W + mu_eff * t1_W, normal_W + mu_eff * t2_W, normal_W - mu_eff * t2_W, normal_W - mu_eff * t1_W};
+  return {normal_W + mu_eff * (t1_W + t2_W), normal_W + mu_eff * (-t1_W + t2_W), normal_W + mu_eff * (t1_W - t2_W),
+          normal_W - mu_eff * (t1_W + t2_W)};
+}
+
+double contact_margin(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff, const Vec3& f_W,
+                      FrictionPyramid pyramid) noexcept {
   const double fn = c.normal_W.dot(f_W);
   const double ft1 = t1_W.dot(f_W);
   const double ft2 = t2_W.dot(f_W);
-  // The four pyramid rows of eq. 8, each as the slack −(±t − μ'n)ᵀf ≥ 0, then both sides of the normal row.
-  double m = mu_eff * fn - std::abs(ft1);
-  m = std::min(m, mu_eff * fn - std::abs(ft2));
+  // The four pyramid rows of eq. 8, each as the slack −rᵀf ≥ 0, then both sides of the normal row.
+  double m = pyramid == FrictionPyramid::kDiamond ? mu_eff * fn - std::abs(ft1) - std::abs(ft2)
+                                                  : mu_eff * fn - std::max(std::abs(ft1), std::abs(ft2));
   m = std::min(m, fn - c.f_min_N);
   m = std::min(m, c.f_max_N - fn);
   return m;
 }
 
-Vec3 project_to_contact_set(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
-                            const Vec3& f_W) noexcept {
+Vec3 project_to_contact_set(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff, const Vec3& f_W,
+                            FrictionPyramid pyramid) noexcept {
   double fn = c.normal_W.dot(f_W);
   fn = std::min(std::max(fn, c.f_min_N), c.f_max_N);
   fn = std::max(fn, 0.0);
   const double lim = mu_eff * fn;
-  const double ft1 = std::clamp(t1_W.dot(f_W), -lim, lim);
-  const double ft2 = std::clamp(t2_W.dot(f_W), -lim, lim);
+  double ft1 = t1_W.dot(f_W);
+  double ft2 = t2_W.dot(f_W);
+  if (pyramid == FrictionPyramid::kDiamond) {
+    const double l1 = std::abs(ft1) + std::abs(ft2);
+    if (l1 > lim) {  // l1 > lim ≥ 0, so the division is safe; NaN components fail the test and are zeroed below
+      ft1 *= lim / l1;
+      ft2 *= lim / l1;
+    }
+    if (!std::isfinite(ft1) || !std::isfinite(ft2)) ft1 = ft2 = 0.0;
+  } else {
+    ft1 = std::clamp(ft1, -lim, lim);
+    ft2 = std::clamp(ft2, -lim, lim);
+  }
   return fn * c.normal_W + ft1 * t1_W + ft2 * t2_W;
 }
 
@@ -150,13 +177,16 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
       }
     }
 
+    // Soft penalty on the along-walk friction component (config.hpp, walk_tangent_weight): keeps the force off
+    // the pyramid's corners when the wrench leaves it the freedom. Only with the torque rows: without them W is the
+    // only torque protection (Sec. 5.3) and stays as the paper has it.
+    if (config_.walk_tangent_weight > 0.0 && config_.torque_limit_constraints)
+      Wi.noalias() += config_.walk_tangent_weight * (t1 * t1.transpose());
+
     // Eq. 7–8 in the row layout of shared/qp/grf-groove-dev.qp: the ≥ 0 rows of eq. 8 negated to ≤ 0.
     const int r = kRowsPerContact * i;
-    const Vec3 mn = mu * k.normal_W;
-    C_.block<1, 3>(r + 0, 3 * i) = (t1 - mn).transpose();
-    C_.block<1, 3>(r + 1, 3 * i) = (t2 - mn).transpose();
-    C_.block<1, 3>(r + 2, 3 * i) = (-t2 - mn).transpose();
-    C_.block<1, 3>(r + 3, 3 * i) = (-t1 - mn).transpose();
+    const std::array<Vec3, kPyramidRows> rows = pyramid_rows(k.normal_W, t1, t2, mu, config_.friction_pyramid);
+    for (int j = 0; j < kPyramidRows; ++j) C_.block<1, 3>(r + j, 3 * i) = rows[static_cast<std::size_t>(j)].transpose();
     C_.block<1, 3>(r + 4, 3 * i) = k.normal_W.transpose();
     for (int j = 0; j < kPyramidRows; ++j) {
       lo_[r + j] = -kInf;
@@ -273,7 +303,8 @@ const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noe
   result_.wrench_residual = (result_.wrench_achieved - scene.b).norm();
   for (int i = 0; i < scene.num_contacts; ++i) {
     const std::size_t ui = static_cast<std::size_t>(i);
-    result_.cone_margin_N[ui] = contact_margin(scene.contacts[ui], t1_[ui], t2_[ui], mu_eff_[ui], result_.force_W[ui]);
+    result_.cone_margin_N[ui] =
+        contact_margin(scene.contacts[ui], t1_[ui], t2_[ui], mu_eff_[ui], result_.force_W[ui], config_.friction_pyramid);
   }
   return result_;
 }

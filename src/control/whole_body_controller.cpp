@@ -216,10 +216,12 @@ void WholeBodyController::solve_grf(const ControlInput& in, const CentroidalStat
       const std::size_t ui = static_cast<std::size_t>(i);
       const std::size_t leg = static_cast<std::size_t>(scene_leg_[ui]);
       const Vec3 start = have_certified_[leg] ? certified_f_W_[leg] : share;
-      const Vec3 fi = project_to_contact_set(scene_.contacts[ui], grf_.t1(i), grf_.t2(i), grf_.mu_effective(i), start);
+      const Vec3 fi = project_to_contact_set(scene_.contacts[ui], grf_.t1(i), grf_.t2(i), grf_.mu_effective(i), start,
+                                             config_.friction_pyramid);
       held_f_W_[leg] = fi;
       f.segment<3>(3 * i) = fi;
-      out.cone_margin_N[leg] = contact_margin(scene_.contacts[ui], grf_.t1(i), grf_.t2(i), grf_.mu_effective(i), fi);
+      out.cone_margin_N[leg] = contact_margin(scene_.contacts[ui], grf_.t1(i), grf_.t2(i), grf_.mu_effective(i), fi,
+                                              config_.friction_pyramid);
     }
     out.wrench_achieved.noalias() = grf_.centroidal_map().lazyProduct(f);
     out.wrench_residual = (out.wrench_achieved - scene_.b).norm();

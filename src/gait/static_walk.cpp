@@ -72,6 +72,7 @@ void GaitConfig::validate() const {
   check_positive("target_check_residual", target_check_residual);
   check_fraction("target_move_fraction", target_move_fraction, 0.0, 1.0 + 1e-12, "0 < target_move_fraction <= 1");
   if (target_max_moves < 0 || target_max_moves > 1000) fail("target_max_moves", target_max_moves, "0 ... 1000");
+  if (!(reach_margin_m >= 0.0 && reach_margin_m <= 0.2)) fail("reach_margin_m", reach_margin_m, "[0, 0.2]");
 }
 
 namespace {
@@ -244,13 +245,50 @@ Vec3 StaticWalk::plan_com_target(const GaitInput& in, Leg swing_leg) noexcept {
   return Vec3(target.x(), target.y(), z);
 }
 
+double StaticWalk::reach_limited_height(const GaitInput& in, const Vec2& com_xy, double z_max, int skip_leg) noexcept {
+  if (!(gc_.reach_margin_m > 0.0)) return z_max;
+  // The controller's Sec. 3.1 stance reference: p_B = R_dᵀ(p_W − x_com^d) + Bx_com, Bx_com = R_WBᵀ(com − base).
+  const Vec3 com_offset_B = in.R_WB.transpose() * (in.com_W - in.base_pos_W);
+  const auto keeps_margin = [&](double z) noexcept {
+    const Vec3 com(com_xy.x(), com_xy.y(), z);
+    for (int leg = 0; leg < model::kNumLegs; ++leg) {
+      if (leg == skip_leg) continue;
+      const Leg l = static_cast<Leg>(leg);
+      const Vec3 foot_B = R_des_.transpose() * (in.foot_pos_W[static_cast<std::size_t>(leg)] - com) + com_offset_B;
+      const Vec3 d = foot_B - model_.hip_position(l);
+      const double len = d.norm();
+      if (!(len > 1e-6)) return false;
+      const Vec3 u = d / len;
+      for (const double s : {1.0, -1.0}) {
+        Vec3 q = leg_vec(in.q, leg);
+        if (model_.inverse_kinematics(l, foot_B + s * gc_.reach_margin_m * u, q) != model::HyqModel::IkStatus::kOk)
+          return false;
+      }
+    }
+    return true;
+  };
+  constexpr double kStep_m = 0.005;
+  constexpr int kSteps = 50;  // 0.25 m
+  for (int k = 0; k <= kSteps; ++k) {
+    const double z = z_max - kStep_m * k;
+    if (keeps_margin(z)) {
+      if (k > 0) ++counters_.height_limits;
+      return z;
+    }
+  }
+  ++counters_.reach_failures;
+  return z_max;
+}
+
 void StaticWalk::start_step(const GaitInput& in) noexcept {
   leg_ = static_cast<int>(cc_.gait_sequence[static_cast<std::size_t>(sequence_index_)]);
   const double t = in.time_s;
   Vec3 p, v, a;
   com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
   com_target_W_ = plan_com_target(in, static_cast<Leg>(leg_));
-  com_target_W_.z() = p.z();
+  // Moving the CoM over the next support triangle stretches the legs it moves away from (uphill: the hind ones):
+  // lower it if a stance leg (all four: the swing leg still carries load until the unload) would lose its margin.
+  com_target_W_.z() = reach_limited_height(in, com_target_W_.head<2>(), p.z(), -1);
   // Sec. 3.1: minimum-jerk spline from the current desired CoM (continuous reference) to the target.
   com_spline_.set(p, v, a, com_target_W_, Vec3::Zero(), Vec3::Zero(), cc_.t_move_com_s);
   com_spline_start_s_ = t;
@@ -322,7 +360,14 @@ void StaticWalk::start_swing(const GaitInput& in) noexcept {
   fwd = fwd.norm() > 1e-6 ? Vec3(fwd.normalized()) : Vec3(n.unitOrthogonal());
   const Vec3 p0 = in.foot_pos_W[u];
   const Vec3 hip_W = in.base_pos_W + in.R_WB * model_.hip_position(static_cast<Leg>(leg_));
-  const Vec3 p1 = p0 + ((hip_W - p0).dot(fwd) + cc_.step_length_offset_m) * fwd;
+  // "w.r.t. the hip" is measured from the point of the foot's surface plane right below the hip (along gravity):
+  // the base is level and the CoM moves horizontally, so the footholds keep their horizontal place under the hips.
+  // Measuring the hip's own t̂-coordinate would, on a slope rising along the walk, add h·sin θ (≈ 0.16 m at 15°
+  // with the hips 0.6 m up) to every step (docs/gait.md, "Height on a slope"). On the groove walls t̂ is horizontal
+  // and both readings agree.
+  Vec3 below_hip_W = hip_W;
+  if (std::abs(n.z()) > 1e-3) below_hip_W -= ((hip_W - p0).dot(n) / n.z()) * Vec3::UnitZ();
+  const Vec3 p1 = p0 + ((below_hip_W - p0).dot(fwd) + cc_.step_length_offset_m) * fwd;
   swing_start_W_ = p0;
   swing_target_W_ = p1;
   swing_ref_W_ = p0;
@@ -365,7 +410,9 @@ void StaticWalk::start_load(const GaitInput& in, double f_max_start) noexcept {
     for (const Vec3& p : in.foot_pos_W) z_feet += p.z() / model::kNumLegs;
     Vec3 p, v, a;
     com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
-    const Vec3 target(p.x(), p.y(), z_feet + cc_.height_m);
+    // h_d is measured at the CoM along gravity (eq. 12); on a slope under a level base it is capped so that every
+    // stance leg keeps its reach margin (the hind legs uphill would otherwise end at the edge of their workspace).
+    const Vec3 target(p.x(), p.y(), reach_limited_height(in, p.head<2>(), z_feet + cc_.height_m, -1));
     com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), load_duration_s_);
     com_spline_start_s_ = t;
   }
@@ -383,6 +430,7 @@ void StaticWalk::enter_stand(const GaitInput& in) noexcept {
     Vec2 mean = Vec2::Zero();
     for (int leg = 0; leg < model::kNumLegs; ++leg) mean += contact_point_W(in, leg).head<2>() / model::kNumLegs;
     target.head<2>() = mean;
+    target.z() = reach_limited_height(in, target.head<2>(), p.z(), -1);  // every stance leg keeps its margin
   }
   // From the current desired state (it may be moving, e.g. a halted move-CoM) to rest at the target.
   com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), cc_.t_move_com_s);

@@ -149,10 +149,9 @@ void build_lp(const std::array<RegionContact, 3>& contacts, double mass_kg, cons
     control::contact_tangents(k.normal_W, s.walk_direction_W, t1, t2);
     const double mu = control::pyramid_mu(k.mu, s.pyramid);
     const Vec3 r = k.p_W - mean;  // moments about the contacts' mean keep the numbers small
+    const std::array<Vec3, kGenerators> edges = control::pyramid_edges(k.normal_W, t1, t2, mu, s.pyramid);
     for (int j = 0; j < kGenerators; ++j) {
-      const double s1 = (j & 1) ? -1.0 : 1.0;
-      const double s2 = (j & 2) ? -1.0 : 1.0;
-      const Vec3 g = k.normal_W + mu * (s1 * t1 + s2 * t2);  // pyramid edge, nᵀg = 1
+      const Vec3& g = edges[static_cast<std::size_t>(j)];  // pyramid edge, nᵀg = 1 (the controller's own pyramid)
       lp.g[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = g;
       const int col = kGenerators * i + j;
       const Vec3 m = r.cross(g);

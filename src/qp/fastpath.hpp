@@ -6,7 +6,9 @@
 //      triangle of H, which always reaches a pivot) → general solver.
 //   2. One validation pass with compile-time sizes for the rest (H's upper triangle by symmetry, g, C, bounds).
 //      It only answers "clean or not": any doubt sends the problem to the general solver, which re-validates and
-//      writes the precise message.
+//      writes the precise message. The same pass tests C, exactly, for BlockPattern (every entry outside the
+//      per-foot blocks of the GRF layout is ±0); with it, C x and the row norms are summed over the blocks only
+//      — the same sums, bit for bit — and without it the dense loops run.
 //   3. Primal active-set search on faces: for the working set W (oriented normals a_i, aᵢᵀx ≥ b_i), with
 //      V = L⁻¹A_Wᵀ and t = −L⁻¹g, the face optimum is
 //          (VᵀV) u = b_W − Vᵀt,     x = L⁻ᵀ(t + V u)
@@ -57,6 +59,19 @@ struct RawProblem {
         xhi(p.xhi.data()) {}
   [[nodiscard]] double h(int i, int j) const noexcept { return H[i + j * hs]; }
   [[nodiscard]] double c(int k, int j) const noexcept { return C[k + j * cs]; }
+};
+
+/// The block pattern that the fast path tests C for, exactly, on every solve: kCount = N/3 blocks of kRows =
+/// M/kCount rows, column j non-zero only in the rows [kRows·(j/3), kRows·(j/3) + kRows) of its block — the layout
+/// of the GRF problems (3 force components and 5 rows per stance foot, paper eq. 8). Nothing is assumed: a C with
+/// any other non-zero (or a NaN) outside the blocks takes the dense loops. kCount = 0: no pattern for this size.
+template <int N, int M>
+struct BlockPattern {
+  static constexpr int kCols = 3;
+  static constexpr int kCount = (N > 0 && N % kCols == 0 && M % (N / kCols) == 0) ? N / kCols : 0;
+  static constexpr int kRows = kCount > 0 ? M / kCount : 0;
+  /// First row of column j's block.
+  static constexpr int row_begin(int j) noexcept { return kRows * (j / kCols); }
 };
 
 template <int R, int Cols>
@@ -164,6 +179,7 @@ class FastPath {
              FastAnswer<N, M>& out) noexcept {
     const RawProblem r(p);
     reason_ = Reason::kCholesky;
+    blocked_ = false;
     if (!cholesky(r)) return false;
     reason_ = Reason::kInput;
     if (!clean_input(r, s)) return false;
@@ -255,6 +271,10 @@ class FastPath {
   /// Why the last solve() returned false (for tests and profiling).
   enum class Reason : std::int8_t { kTaken, kInput, kCholesky, kSteps, kDependent, kAccuracy };
   [[nodiscard]] Reason reason() const noexcept { return reason_; }
+  /// Whether the last solve() found BlockPattern<N, M> in C and used the block loops (for tests and profiling).
+  [[nodiscard]] bool blocked() const noexcept { return blocked_; }
+  /// false: the dense loops even for a C with the block pattern (for tests that compare the two; default true).
+  void set_use_block_pattern(bool use) noexcept { use_blocks_ = use; }
 
  private:
   Reason reason_ = Reason::kTaken;
@@ -268,11 +288,13 @@ class FastPath {
     if (!(max_diag_ + sym_tol <= big)) return false;
     int bad = asymmetric(r, sym_tol, std::make_integer_sequence<int, N>{});
     for (int i = 0; i < N; ++i) bad |= static_cast<int>(!(std::abs(r.g[i]) <= big));
-    // C: Eigen's vectorised reductions. The sum is finite when every entry is (an overflow only sends a valid
-    // problem to the general path); given that, the plain max of |C_kj| is exact.
-    const MapMat<M, N> C(r.C, M, N, Eigen::OuterStride<>(r.cs));
-    const double csum = C.sum();
-    if (bad != 0 || !std::isfinite(csum) || !(C.cwiseAbs().maxCoeff() <= big)) return false;
+    // C: Σ|C_kj| ≤ max_magnitude, false for a NaN or ±inf entry, so every entry is finite and within range (a sum
+    // above it only sends a valid problem to the general path). The same pass sums |C_kj| outside the blocks of
+    // BlockPattern: that sum is 0 exactly when every such entry is ±0 (a NaN or inf makes it NaN or inf).
+    double in_sum = 0.0, off_sum = 0.0;
+    abs_sums(r, in_sum, off_sum);
+    blocked_ = Blocks::kCount > 0 && use_blocks_ && off_sum == 0.0;
+    if (bad != 0 || !(in_sum + off_sum <= big)) return false;
     const double inf = s.infinity;
     // A bound passes when it is absent (|b| ≥ infinity, NaN excluded) or within max_magnitude; lo > hi is invalid
     // input (the general path writes the message). The same pass lists the equalities (lo = hi present), rows
@@ -306,6 +328,38 @@ class FastPath {
     for (int k = 0; k < M; ++k) visit(k, r.lo[k], r.hi[k]);
     for (int j = 0; j < N; ++j) visit(M + j, r.xlo[j], r.xhi[j]);
     return !any_bad;
+  }
+
+  using Blocks = BlockPattern<N, M>;
+
+  // Σ|C_kj| inside the blocks of BlockPattern (all of C when there is no pattern) and outside them. Column by
+  // column with the column index a template parameter (compile-time row ranges, see cholesky()); the running sums
+  // are per row of a block (kRows lanes), so they stay in registers.
+  static void abs_sums(const RawProblem& r, double& in_sum, double& off_sum) noexcept {
+    if constexpr (Blocks::kCount == 0) {
+      double acc[M] = {};
+      for (int j = 0; j < N; ++j) {
+        for (int k = 0; k < M; ++k) acc[k] += std::abs(r.c(k, j));
+      }
+      for (int k = 0; k < M; ++k) in_sum += acc[k];
+    } else {
+      double in[Blocks::kRows] = {}, off[Blocks::kRows] = {};
+      abs_sums_columns(r, in, off, std::make_integer_sequence<int, N>{});
+      for (int i = 0; i < Blocks::kRows; ++i) in_sum += in[i], off_sum += off[i];
+    }
+  }
+  template <int... J>
+  static void abs_sums_columns(const RawProblem& r, double* in, double* off,
+                               std::integer_sequence<int, J...> /*columns*/) noexcept {
+    (abs_sums_column<J>(r, in, off), ...);
+  }
+  template <int J>
+  static void abs_sums_column(const RawProblem& r, double* in, double* off) noexcept {
+    const double* col = r.C + J * r.cs;
+    for (int b = 0; b < Blocks::kCount; ++b) {
+      double* acc = b == J / Blocks::kCols ? in : off;
+      for (int i = 0; i < Blocks::kRows; ++i) acc[i] += std::abs(col[b * Blocks::kRows + i]);
+    }
   }
 
   // Nonzero when some |H_ij − H_ji| > tol or is NaN; columns unrolled with compile-time bounds (see cholesky()).
@@ -487,9 +541,15 @@ class FastPath {
   // exceeds kFeasibilityTol·(1 + max(‖Cx‖, ‖x‖)).
   int most_violated(const RawProblem& r, double& sigma, double& b) noexcept {
     double cx[M] = {};
-    for (int j = 0; j < N; ++j) {
-      const double xj = x_[j];
-      for (int k = 0; k < M; ++k) cx[k] += r.c(k, j) * xj;
+    if (blocked_) {
+      // Each row over its block only: the same sums exactly (the skipped terms are ±0·x_j = ±0, and a sum that
+      // starts at +0 never becomes −0).
+      if constexpr (Blocks::kCount > 0) cx_blocked(r, cx, std::make_integer_sequence<int, N>{});
+    } else {
+      for (int j = 0; j < N; ++j) {
+        const double xj = x_[j];
+        for (int k = 0; k < M; ++k) cx[k] += r.c(k, j) * xj;
+      }
     }
     double scale = 0.0;
     for (int k = 0; k < M; ++k) scale = std::max(scale, std::abs(cx[k]));
@@ -516,12 +576,29 @@ class FastPath {
     return best;
   }
 
+  // cx += C x over the blocks only, the column index a template parameter (compile-time row ranges).
+  template <int... J>
+  void cx_blocked(const RawProblem& r, double* cx, std::integer_sequence<int, J...> /*columns*/) const noexcept {
+    (cx_blocked_column<J>(r, cx), ...);
+  }
+  template <int J>
+  void cx_blocked_column(const RawProblem& r, double* cx) const noexcept {
+    constexpr int k0 = Blocks::row_begin(J);
+    const double* col = r.C + J * r.cs + k0;
+    const double xj = x_[J];
+    for (int i = 0; i < Blocks::kRows; ++i) cx[k0 + i] += col[i] * xj;
+  }
+
   // 1/‖C_k‖, computed for all rows the first time a violation needs it.
   double inv_norm(const RawProblem& r, int k) noexcept {
     if (!have_inv_norm_) {
       for (int i = 0; i < M; ++i) {
         double s = 0.0;
-        for (int j = 0; j < N; ++j) s += r.c(i, j) * r.c(i, j);
+        int j0 = 0, j1 = N;
+        if constexpr (Blocks::kCount > 0) {
+          if (blocked_) j0 = Blocks::kCols * (i / Blocks::kRows), j1 = j0 + Blocks::kCols;  // same sum exactly
+        }
+        for (int j = j0; j < j1; ++j) s += r.c(i, j) * r.c(i, j);
         inv_norm_[i] = s > 0.0 ? 1.0 / std::sqrt(s) : 1.0;
       }
       have_inv_norm_ = true;
@@ -550,6 +627,8 @@ class FastPath {
   double hi_eff_[N + M] = {};
   int eq_count_ = 0;
   bool have_inv_norm_ = false;
+  bool blocked_ = false;    // C has BlockPattern<N, M> (clean_input(), every solve)
+  bool use_blocks_ = true;  // set_use_block_pattern()
 };
 
 }  // namespace steepwalk::qp::detail

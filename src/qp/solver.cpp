@@ -187,11 +187,22 @@ struct Solver<MaxN, MaxM>::Workspace {
   int set_aside = 0;  // constraints marked pos = −3 (dependent and satisfied to round-off at a degenerate vertex)
   int iterations = 0, iteration_limit = 0;
   Mat L, J, R, A;
-  VecN x, xk, xbest, zstep, d, r, u, ubest, w1, wg, ctmp, hx, geff, nvec, zmul, dxs, dus;
+  VecN x, xk, zstep, d, r, u, w1, wg, ctmp, hx, geff, nvec, zmul, dxs, dus;
   VecM cx, inv_norm, ymul;
-  IntN act_k, act_eq, act_k_best, act_eq_best, act_k_alt, act_eq_alt;
-  VecN act_sigma, act_sigma_best, act_sigma_alt, xalt, ualt;
-  int q_best = 0, q_alt = 0;
+  IntN act_k, act_eq;
+  VecN act_sigma;
+  // A copy of the iterate and its active set: (x, u) and the working-set arrays, q entries each.
+  struct Snapshot {
+    VecN x, u, act_sigma;
+    IntN act_k, act_eq;
+    int q = 0;
+    void init(Index nn) {
+      for (VecN* v : {&x, &u, &act_sigma}) v->setZero(nn);
+      for (IntN* v : {&act_k, &act_eq}) v->setZero(nn);
+    }
+  };
+  Snapshot best_snap;  // the best certified candidate (refinement, semidefinite outer iterations)
+  Snapshot alt_snap;   // the warm answer while the cold retry runs (solve_strict)
   IntK pos;
   MatKkt K;
   VecKkt kb, ksol;
@@ -206,32 +217,13 @@ struct Solver<MaxN, MaxM>::Workspace {
   Workspace(int max_n_in, int max_m_in, const Settings& s) : settings(s), max_n(max_n_in), max_m(max_m_in) {
     const Index nn = max_n, mm = max_m;
     for (Mat* mat : {&L, &J, &R, &A}) mat->setZero(nn, nn);
-    for (VecN* v : {&x,
-                    &xk,
-                    &xbest,
-                    &zstep,
-                    &d,
-                    &r,
-                    &u,
-                    &ubest,
-                    &w1,
-                    &wg,
-                    &ctmp,
-                    &hx,
-                    &geff,
-                    &nvec,
-                    &zmul,
-                    &dxs,
-                    &dus,
-                    &act_sigma,
-                    &act_sigma_best,
-                    &act_sigma_alt,
-                    &xalt,
-                    &ualt}) {
+    for (VecN* v : {&x, &xk, &zstep, &d, &r, &u, &w1, &wg, &ctmp, &hx, &geff, &nvec, &zmul, &dxs, &dus, &act_sigma}) {
       v->setZero(nn);
     }
     for (VecM* v : {&cx, &inv_norm, &ymul}) v->setZero(mm);
-    for (IntN* v : {&act_k, &act_eq, &act_k_best, &act_eq_best, &act_k_alt, &act_eq_alt}) v->setZero(nn);
+    for (IntN* v : {&act_k, &act_eq}) v->setZero(nn);
+    best_snap.init(nn);
+    alt_snap.init(nn);
     pos.setConstant(nn + mm, -1);
     K.setZero(2 * nn, 2 * nn);
     kb.setZero(2 * nn);
@@ -791,45 +783,29 @@ struct Solver<MaxN, MaxM>::Workspace {
     return kkt_residuals(*p, xx.head(n), yy.head(m), zz.head(n), settings.infinity);
   }
 
-  void save_best() noexcept {
-    xbest.head(n) = x.head(n);
-    ubest.head(q) = u.head(q);
-    q_best = q;
-    act_k_best.head(q) = act_k.head(q);
-    act_sigma_best.head(q) = act_sigma.head(q);
-    act_eq_best.head(q) = act_eq.head(q);
+  // Snapshots (Snapshot): copy the iterate and the active set out, and back.
+  void save(Snapshot& to) const noexcept {
+    to.x.head(n) = x.head(n);
+    to.u.head(q) = u.head(q);
+    to.q = q;
+    to.act_k.head(q) = act_k.head(q);
+    to.act_sigma.head(q) = act_sigma.head(q);
+    to.act_eq.head(q) = act_eq.head(q);
   }
-  // A second slot, for the warm answer while the cold retry runs (solve_strict).
-  void save_alt() noexcept {
-    xalt.head(n) = x.head(n);
-    ualt.head(q) = u.head(q);
-    q_alt = q;
-    act_k_alt.head(q) = act_k.head(q);
-    act_sigma_alt.head(q) = act_sigma.head(q);
-    act_eq_alt.head(q) = act_eq.head(q);
-  }
-  void restore_alt() noexcept {
-    x.head(n) = xalt.head(n);
-    q = q_alt;
-    u.head(q) = ualt.head(q);
-    act_k.head(q) = act_k_alt.head(q);
-    act_sigma.head(q) = act_sigma_alt.head(q);
-    act_eq.head(q) = act_eq_alt.head(q);
-  }
-  void restore_best() noexcept {
-    x.head(n) = xbest.head(n);
-    q = q_best;
-    u.head(q) = ubest.head(q);
-    act_k.head(q) = act_k_best.head(q);
-    act_sigma.head(q) = act_sigma_best.head(q);
-    act_eq.head(q) = act_eq_best.head(q);
+  void restore(const Snapshot& from) noexcept {
+    x.head(n) = from.x.head(n);
+    q = from.q;
+    u.head(q) = from.u.head(q);
+    act_k.head(q) = from.act_k.head(q);
+    act_sigma.head(q) = from.act_sigma.head(q);
+    act_eq.head(q) = from.act_eq.head(q);
   }
   [[nodiscard]] bool same_active_as_best() const noexcept {
-    if (q != q_best) return false;
+    if (q != best_snap.q) return false;
     for (int i = 0; i < q; ++i) {
       bool found = false;
-      for (int j = 0; j < q_best && !found; ++j) {
-        found = act_k_best(j) == act_k(i) && act_sigma_best(j) == act_sigma(i);
+      for (int j = 0; j < best_snap.q && !found; ++j) {
+        found = best_snap.act_k(j) == act_k(i) && best_snap.act_sigma(j) == act_sigma(i);
       }
       if (!found) return false;
     }
@@ -1124,7 +1100,7 @@ struct Solver<MaxN, MaxM>::Workspace {
       // A warm start reaches the optimal face by another sequence of rotations than a cold one; on a badly
       // conditioned face the two factorisations differ by more than the tolerance. The answer must not be worse
       // than a cold start's, so an uncertified warm answer is retried cold and the better certificate kept.
-      save_alt();
+      save(alt_snap);
       const CoreStatus cold = core(nullptr, 0);
       if (cold == CoreStatus::kInfeasible) return finish_infeasible();  // its Farkas certificate was verified
       KktResiduals k_cold{kInf, kInf, kInf, kInf};
@@ -1132,7 +1108,7 @@ struct Solver<MaxN, MaxM>::Workspace {
       if (k_cold.max() < kkt.max()) {
         kkt = k_cold;
       } else {
-        restore_alt();
+        restore(alt_snap);
       }
     }
     finish_solved(&kkt);
@@ -1143,12 +1119,12 @@ struct Solver<MaxN, MaxM>::Workspace {
     map_multipliers(u, ymul, zmul);
     KktResiduals kkt = certify(x, ymul, zmul);
     for (int pass = 0; pass < 2 && kkt.max() > 0.01 * settings.kkt_tolerance; ++pass) {
-      save_best();
+      save(best_snap);
       refine();
       map_multipliers(u, ymul, zmul);
       const KktResiduals k2 = certify(x, ymul, zmul);
       if (!(k2.max() < kkt.max())) {
-        restore_best();
+        restore(best_snap);
         break;
       }
       kkt = k2;
@@ -1180,7 +1156,7 @@ struct Solver<MaxN, MaxM>::Workspace {
     xk.head(n).setZero();
     double best_kkt = kInf;
     bool have_best = false;
-    // xbest/ubest/act_*_best hold the best certified candidate; the previous outer active set is kept separately in
+    // best_snap holds the best certified candidate; the previous outer active set is kept separately in
     // the warm buffer (as the next outer start).
     VecN& x_prev = hx;  // scratch: the previous outer iterate
     const ActiveConstraint* src = warm_src;
@@ -1192,7 +1168,7 @@ struct Solver<MaxN, MaxM>::Workspace {
       const CoreStatus cs = core(src, src_n);
       if (cs == CoreStatus::kInfeasible) return finish_infeasible();
       if (cs == CoreStatus::kMaxIterations) {
-        if (have_best) restore_best();
+        if (have_best) restore(best_snap);
         return finish_max_iterations();
       }
       // Unbounded ray test on the prox step.
@@ -1218,20 +1194,20 @@ struct Solver<MaxN, MaxM>::Workspace {
       store_active_set();  // next outer start (and warm start of the next solve)
       prev_q = q;
       x_prev.head(n) = x.head(n);
-      if (k_prox < best_kkt) best_kkt = k_prox, save_best(), have_best = true;
+      if (k_prox < best_kkt) best_kkt = k_prox, save(best_snap), have_best = true;
       if (k_prox > settings.kkt_tolerance && (settled || outer % 10 == 0)) {
         // Polish on the current face with the true H (delta form around the prox iterate).
         polish();
         map_multipliers(u, ymul, zmul);
         const double k_pol = certify(x, ymul, zmul).max();
-        if (k_pol < best_kkt) best_kkt = k_pol, save_best(), have_best = true;
+        if (k_pol < best_kkt) best_kkt = k_pol, save(best_snap), have_best = true;
       }
       if (best_kkt <= settings.kkt_tolerance) break;
       xk.head(n) = x_prev.head(n);
       src = warm.data();
       src_n = warm_count;
     }
-    restore_best();
+    restore(best_snap);
     finish_solved();
   }
 

@@ -14,9 +14,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
+
+#include <unistd.h>
 
 using namespace steepwalk;
 using control::Vec3;
@@ -98,8 +102,23 @@ struct Fixture {
   }
 };
 
+// The configuration files of these tests live in a directory of their own under the system's temporary directory
+// (never the working directory, which may be the source tree when the test is run by hand); removed at exit.
+struct ConfigDir {
+  std::filesystem::path path;
+  ConfigDir()
+      : path(std::filesystem::temp_directory_path() / ("steepwalk-abi-misuse-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path);
+  }
+  ~ConfigDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = "abi_misuse_" + name + ".yaml";
+  static const ConfigDir dir;
+  const std::string path = (dir.path / (name + ".yaml")).string();
   std::ofstream(path) << text;
   return path;
 }
@@ -287,6 +306,67 @@ BOOST_AUTO_TEST_CASE(configuration_errors_name_what_is_wrong) {
   BOOST_TEST(c != nullptr, error);
   BOOST_TEST(std::string(error).empty());
   sw_destroy(c);
+}
+
+// The `model` section: which actuator torque limits the controller's own model assumes (urdf, lever, none).
+BOOST_AUTO_TEST_CASE(model_torque_limit_key_and_its_bad_values) {
+  char error[512];
+  const auto rejected = [&](const std::string& name, const std::string& text, const std::string& needle) {
+    const std::string path = write_file(name, text);
+    sw_controller* c = sw_create(path.c_str(), error, sizeof error);
+    BOOST_TEST(c == nullptr, name);
+    sw_destroy(c);
+    BOOST_TEST(std::string(error).find(needle) != std::string::npos, name + ": " + error);
+  };
+  rejected("model_name", "model:\n  torque_limit_model: hydraulic\n", "model.torque_limit_model");
+  rejected("model_list", "model:\n  torque_limit_model: [urdf]\n", "model.torque_limit_model");
+  rejected("model_key", "model:\n  torque_limits: none\n", "model.torque_limits");
+  rejected("model_zero", "model:\n  cylinder_force_max_N: 0\n", "model.cylinder_force_max_N");
+  rejected("model_nan", "model:\n  cylinder_force_max_N: .nan\n", "model.cylinder_force_max_N");
+  rejected("model_text", "model:\n  cylinder_force_max_N: strong\n", "model.cylinder_force_max_N");
+  rejected("model_scalar", "model: lever\n", "model");
+  rejected("gait_reach", "gait:\n  reach_margin_m: -0.01\n", "reach_margin_m");
+  rejected("model_twice", "model:\n  torque_limit_model: none\nmodel:\n  torque_limit_model: urdf\n",
+           "duplicate key 'model'");
+
+  // The limits the clamp used (telemetry_ext.tau_max_Nm) on the groove stand, per assumption.
+  const auto limits = [&](const std::string& name, const std::string& text) {
+    const std::string path = write_file(name, text);
+    sw_controller* c = sw_create(path.c_str(), error, sizeof error);
+    BOOST_REQUIRE_MESSAGE(c != nullptr, error);
+    Robot robot;
+    const sw_terrain t = robot.terrain();
+    BOOST_REQUIRE(sw_set_terrain(c, &t) == SW_OK);
+    sw_command out;
+    for (int k = 0; k < 10; ++k) BOOST_REQUIRE(robot.step(c, out) == SW_OK);
+    sw_telemetry_ext x{};
+    BOOST_REQUIRE(sw_get_telemetry_ext(c, &x) == SW_OK);
+    sw_destroy(c);
+    return std::vector<double>(x.tau_max_Nm, x.tau_max_Nm + 12);
+  };
+  const std::vector<double> urdf = limits("model_urdf", "model:\n  torque_limit_model: urdf\n");
+  const std::vector<double> lever = limits("model_lever", "model:\n  torque_limit_model: lever\n");
+  const std::vector<double> weak =
+      limits("model_weak", "model:\n  torque_limit_model: lever\n  cylinder_force_max_N: 1666.5\n");
+  const std::vector<double> none = limits("model_none", "model:\n  torque_limit_model: none\n");
+  const std::vector<double> deflt = limits("model_default", "variant: wbc\n");
+  for (int j = 0; j < 12; ++j) {
+    BOOST_TEST(urdf[static_cast<std::size_t>(j)] == 150.0);
+    BOOST_TEST(deflt[static_cast<std::size_t>(j)] == 150.0);  // the default is unchanged
+    BOOST_TEST(none[static_cast<std::size_t>(j)] >= 1e4);
+    if (j % 3 == 0) {
+      BOOST_TEST(lever[static_cast<std::size_t>(j)] == 150.0);  // HAA: a rotary motor, the URDF constant stays
+    } else {
+      // HFE/KFE: F_max times a lever arm of at most b = 0.045 m, below 150 N m away from the best angle
+      BOOST_TEST(lever[static_cast<std::size_t>(j)] > 0.0);
+      BOOST_TEST(lever[static_cast<std::size_t>(j)] <= 150.0 + 1e-9);
+      BOOST_TEST(weak[static_cast<std::size_t>(j)] == 0.5 * lever[static_cast<std::size_t>(j)],
+                 boost::test_tools::tolerance(1e-12));
+    }
+  }
+  bool any_below = false;
+  for (int j = 0; j < 12; ++j) any_below = any_below || lever[static_cast<std::size_t>(j)] < 149.0;
+  BOOST_TEST(any_below);  // the stand pose is not at every joint's best lever angle
 }
 
 BOOST_AUTO_TEST_CASE(step_allocates_nothing) {

@@ -5,7 +5,7 @@ find_package(yaml-cpp REQUIRED)
 steepwalk_add_test(control_grf_properties
   SOURCES control_grf_properties_test.cpp
   LIBS steepwalk::control steepwalk_testing
-  REQS SW-CTRL-004 SW-CTRL-005 SW-CTRL-006 SW-CTRL-007 SW-CTRL-008 SW-CTRL-010 SW-CTRL-018
+  REQS SW-CTRL-004 SW-CTRL-005 SW-CTRL-006 SW-CTRL-007 SW-CTRL-008 SW-CTRL-010 SW-CTRL-018 SW-CTRL-120
   LABELS control property
   ENV "RC_PARAMS=seed=20261214 max_success=1000"
   TIMEOUT 300)
@@ -21,14 +21,14 @@ steepwalk_add_test(control_wbc
 steepwalk_add_test(control_config
   SOURCES control_config_test.cpp
   LIBS steepwalk::control steepwalk_testing
-  REQS SW-CTRL-001 SW-CTRL-002
+  REQS SW-CTRL-001 SW-CTRL-002 SW-CTRL-120 SW-CTRL-121
   LABELS control unit
   TIMEOUT 60)
 
 steepwalk_add_test(control_groove
   SOURCES control_groove_test.cpp
   LIBS steepwalk::control steepwalk_testing
-  REQS SW-CTRL-005 SW-CTRL-009 SW-CTRL-010 SW-CTRL-020
+  REQS SW-CTRL-005 SW-CTRL-009 SW-CTRL-010 SW-CTRL-020 SW-CTRL-120
   LABELS control unit
   TIMEOUT 120)
 
@@ -45,3 +45,12 @@ steepwalk_add_test(control_swing
   REQS SW-GAIT-100 SW-GAIT-101 SW-GAIT-102 SW-GAIT-103
   LABELS control unit
   TIMEOUT 60)
+
+# Slope-estimate error (issue 5 §3, helper walk4): the diamond pyramid against a believed normal 18° off, and the
+# static analysis of the 3-foot stances at a believed 68° (spec/drafts/walk4.yaml).
+steepwalk_add_test(control_normal_error
+  SOURCES control_normal_error_test.cpp
+  LIBS steepwalk::control steepwalk_testing
+  REQS SW-CTRL-120 SW-CTRL-121 SW-CTRL-122
+  LABELS control unit
+  TIMEOUT 120)

@@ -56,6 +56,7 @@ BOOST_AUTO_TEST_CASE(defaults_are_table_1) {
   BOOST_TEST((c.gait_sequence == std::array<Leg, 4>{Leg::kRH, Leg::kRF, Leg::kLH, Leg::kLF}));
   BOOST_TEST((c.regularization == Regularization::kTorqueMin));
   BOOST_TEST((c.friction_pyramid == FrictionPyramid::kCircumscribed));
+  BOOST_TEST(c.walk_tangent_weight == 0.0);  // opt-in (config.hpp)
   BOOST_TEST(!c.torque_limit_constraints);
   BOOST_TEST(c.control_rate_hz == 1000.0);
   BOOST_TEST(c.wbc_rate_hz == 1000.0);
@@ -76,6 +77,7 @@ wrench_weights: [1, 2, 3, 4, 5, 6]
 regularization: normal_alignment
 normal_alignment_kt1: 3
 friction_pyramid: inscribed
+walk_tangent_weight: 0.25
 torque_limit_constraints: true
 qp_max_iterations: 77
 com_offset_B: [0.01, -0.02, 0.03]
@@ -93,6 +95,7 @@ t_move_com_s: 3.5
   BOOST_TEST((c.regularization == Regularization::kNormalAlignment));
   BOOST_TEST(c.normal_alignment_kt1 == 3.0);
   BOOST_TEST((c.friction_pyramid == FrictionPyramid::kInscribed));
+  BOOST_TEST(c.walk_tangent_weight == 0.25);
   BOOST_TEST(c.torque_limit_constraints);
   BOOST_TEST(c.qp_max_iterations == 77);
   BOOST_REQUIRE(c.com_offset_B.has_value());
@@ -168,7 +171,8 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_are_named) {
       {"height_m: 3", "height_m", "= 3", "(0, 2]"},
       {"com_offset_B: [0, 0, 5]", "com_offset_B[2]", "= 5", "[-1, 1]"},
       {"regularization: minimal", "regularization", "= minimal", "force_norm, torque_min, normal_alignment"},
-      {"friction_pyramid: square", "friction_pyramid", "= square", "circumscribed, inscribed"},
+      {"friction_pyramid: square", "friction_pyramid", "= square", "circumscribed, inscribed, diamond"},
+      {"walk_tangent_weight: -1", "walk_tangent_weight", "= -1", "[0, inf)"},
       {"gait_sequence: [RH, RF, RH, LF]", "gait_sequence[2]", "= RH", "permutation"},
       {"gait_sequence: [RH, RF, XX, LF]", "gait_sequence[2]", "= XX", "LF, RF, LH, RH"},
       {"inertia_B: [[4, 0, 0], [0, -10, 0], [0, 0, 12]]", "inertia_B", "smallest eigenvalue", "positive definite"},

@@ -61,7 +61,7 @@ std::array<Vec3, 4> by_leg(const Case& c, const GrfResult& r) {
 Case gen_case(bool mirror_symmetric_inertia) {
   Case c;
   c.cfg.regularization = static_cast<Regularization>(*rc::gen::inRange(0, 3));
-  c.cfg.friction_pyramid = static_cast<FrictionPyramid>(*rc::gen::inRange(0, 2));
+  c.cfg.friction_pyramid = static_cast<FrictionPyramid>(*rc::gen::inRange(0, 3));
   c.mass = gen_uniform(40.0, 120.0);
   const Vec3 d(gen_uniform(2.0, 6.0), gen_uniform(5.0, 12.0), gen_uniform(5.0, 14.0));
   const double ixz = gen_uniform(-0.5, 0.5);
@@ -107,7 +107,7 @@ double force_scale(const std::array<Vec3, 4>& f) {
 }
 
 // Every certified force inside its pyramid rows and normal bounds, to 1e-9 of the force scale.
-void check_inside(const GrfOptimizer& opt, const GrfScene& s, const GrfResult& r) {
+void check_inside(const GrfOptimizer& opt, const GrfScene& s, const GrfResult& r, FrictionPyramid pyramid) {
   double scale = 1.0;
   for (int i = 0; i < s.num_contacts; ++i) scale = std::max(scale, r.force_W[static_cast<std::size_t>(i)].cwiseAbs().maxCoeff());
   for (int i = 0; i < s.num_contacts; ++i) {
@@ -124,8 +124,11 @@ void check_inside(const GrfOptimizer& opt, const GrfScene& s, const GrfResult& r
     RC_ASSERT(fn >= k.f_min_N - 1e-9 * scale);
     RC_ASSERT(fn <= k.f_max_N + 1e-9 * scale);
     RC_ASSERT(r.cone_margin_N[u] >= -1e-9 * scale);
-    if (k.mu == mu) continue;
-    // Inscribed pyramid: the force is inside the true cone |f_t| ≤ μ f_n.
+    // Diamond: |f·t₁| + |f·t₂| ≤ μ f_n (its four rows).
+    if (pyramid == FrictionPyramid::kDiamond)
+      RC_ASSERT(std::abs(opt.t1(i).dot(f)) + std::abs(opt.t2(i).dot(f)) <= mu * fn + 1e-9 * scale);
+    if (pyramid == FrictionPyramid::kCircumscribed) continue;
+    // Inscribed and diamond pyramids: the force is inside the true cone |f_t| ≤ μ f_n.
     const Vec3 ft = f - fn * k.normal_W;
     RC_ASSERT(ft.norm() <= k.mu * fn + 1e-9 * scale);
   }
@@ -175,7 +178,7 @@ RC_BOOST_PROP(certified_forces_lie_in_cones_and_bounds, ()) {
   RC_ASSERT(r.certified);
   RC_ASSERT(r.num_variables == 3 * s.num_contacts);
   RC_ASSERT(r.num_rows == 5 * s.num_contacts);
-  check_inside(opt, s, r);
+  check_inside(opt, s, r, c.cfg.friction_pyramid);
   // The reported residual is ‖A f − b‖ of the reported forces.
   Vec6 Af = Vec6::Zero();
   for (int i = 0; i < s.num_contacts; ++i) {
@@ -207,7 +210,8 @@ RC_BOOST_PROP(achievable_wrench_is_tracked_exactly_as_alpha_vanishes, ()) {
   for (int i = 0; i < s.num_contacts; ++i) {
     const GrfContact& k = s.contacts[static_cast<std::size_t>(i)];
     const double fn = k.f_min_N + gen_uniform(0.1, 0.9) * (k.f_max_N - k.f_min_N);
-    const double mu = probe.mu_effective(i);
+    // The diamond's rows bound |f·t₁| + |f·t₂|: halve each tangential share so f* stays strictly inside it too.
+    const double mu = probe.mu_effective(i) * (cfg.friction_pyramid == FrictionPyramid::kDiamond ? 0.5 : 1.0);
     const Vec3 f = fn * k.normal_W + gen_uniform(-0.9, 0.9) * mu * fn * probe.t1(i) + gen_uniform(-0.9, 0.9) * mu * fn * probe.t2(i);
     fstar.segment<3>(3 * i) = f;
   }

@@ -40,7 +40,8 @@ double tracking_cost(const ControllerConfig& cfg, const ControlOutput& out) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(groove_forces_carry_the_weight_inside_the_cones) {
-  for (const FrictionPyramid pyr : {FrictionPyramid::kCircumscribed, FrictionPyramid::kInscribed}) {
+  for (const FrictionPyramid pyr :
+       {FrictionPyramid::kCircumscribed, FrictionPyramid::kInscribed, FrictionPyramid::kDiamond}) {
     ControllerConfig cfg;  // μ = 0.5, Table 1
     cfg.friction_pyramid = pyr;
     WholeBodyController wbc(cfg);
@@ -63,9 +64,9 @@ BOOST_AUTO_TEST_CASE(groove_forces_carry_the_weight_inside_the_cones) {
       const Vec3& n = in.normal_W[i];
       const double fn = n.dot(f);
       const double ft = (f - fn * n).norm();
-      // Inside the cone: the pyramid's rows (margin), and for the inscribed pyramid the round cone itself.
+      // Inside the cone: the pyramid's rows (margin), and for the inscribed and diamond pyramids the round cone.
       BOOST_TEST(out.cone_margin_N[i] >= -1e-9 * weight);
-      if (pyr == FrictionPyramid::kInscribed) BOOST_TEST(ft <= 0.5 * fn + 1e-9 * weight);
+      if (pyr != FrictionPyramid::kCircumscribed) BOOST_TEST(ft <= 0.5 * fn + 1e-9 * weight);
       BOOST_TEST(fn > 0.0);
       BOOST_TEST_MESSAGE(friction_pyramid_name(pyr) << " " << leg_name(l) << ": f = " << f.transpose()
                                                     << "  |f_t|/f_n = " << ft / fn);
@@ -103,6 +104,8 @@ BOOST_AUTO_TEST_CASE(perturbed_base_gets_a_restoring_wrench) {
 BOOST_AUTO_TEST_CASE(force_norm_builds_the_stated_problem) {
   ControllerConfig cfg;
   cfg.regularization = Regularization::kForceNorm;
+  cfg.walk_tangent_weight = 0.0;                          // W = I exactly
+  cfg.friction_pyramid = FrictionPyramid::kCircumscribed;  // eq. 8 as printed (the diamond is checked below)
   WholeBodyController wbc(cfg);
   const ControlInput in = groove_input(wbc, kTheta);
   ControlOutput out;
@@ -133,6 +136,33 @@ BOOST_AUTO_TEST_CASE(force_norm_builds_the_stated_problem) {
   }
 }
 
+// The diamond pyramid: rows (±t₁ ± t₂ − μn)ᵀ f ≤ 0, so every certified force lies inside the round cone
+// |f_t| ≤ μ f_n of eq. 7 with μ available in full along t₁ and along t₂ (the wall's slope).
+BOOST_AUTO_TEST_CASE(diamond_pyramid_builds_its_rows_and_keeps_forces_in_the_round_cone) {
+  ControllerConfig cfg;
+  cfg.friction_pyramid = FrictionPyramid::kDiamond;
+  WholeBodyController wbc(cfg);
+  const ControlInput in = groove_input(wbc, kTheta);
+  ControlOutput out;
+  wbc.compute(in, out);
+  BOOST_TEST(out.qp_status == steepwalk::qp::Status::kSolved);
+  const auto p = wbc.grf_optimizer().problem();
+  const double weight = wbc.mass_kg() * 9.81;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 n = in.normal_W[static_cast<std::size_t>(i)];
+    const Vec3 t1 = (Vec3::UnitX() - n.x() * n).normalized();
+    const Vec3 t2 = n.cross(t1);
+    const Vec3 rows[5] = {t1 + t2 - 0.5 * n, t1 - t2 - 0.5 * n, -t1 + t2 - 0.5 * n, -t1 - t2 - 0.5 * n, n};
+    for (int r = 0; r < 5; ++r) BOOST_TEST((p.C.block<1, 3>(5 * i + r, 3 * i).transpose() - rows[r]).norm() < 1e-12);
+    const Vec3& f = out.grf_W[static_cast<std::size_t>(i)];
+    const double fn = n.dot(f);
+    BOOST_TEST((f - fn * n).norm() <= 0.5 * fn + 1e-9 * weight);
+    BOOST_TEST(out.cone_margin_N[static_cast<std::size_t>(i)] >= -1e-9 * weight);
+    // The slope direction keeps the full μ: the answer pushes the wall with |f·t₂| beyond the inscribed μ/√2.
+    BOOST_TEST(std::abs(t2.dot(f)) > 0.5 / std::sqrt(2.0) * fn);
+  }
+}
+
 // Sec. 5.3: the torque-minimising W gives smaller stance torques ‖τ‖_{W_τ} than W = I on the same scene. Exactly,
 // optimality of each answer for its own objective gives J_τ(f_τ) ≤ J_τ(f_I), i.e.
 // α‖τ(f_τ)‖² ≤ α‖τ(f_I)‖² + tracking(f_I) − tracking(f_τ): checked on flat ground and in the groove. The strict
@@ -143,6 +173,7 @@ BOOST_AUTO_TEST_CASE(torque_minimisation_reduces_weighted_torques) {
   ControllerConfig tmin;
   ControllerConfig fnorm;
   fnorm.regularization = Regularization::kForceNorm;
+  tmin.walk_tangent_weight = fnorm.walk_tangent_weight = 0.0;  // the regularisers of Sec. 5.3 alone
   for (const bool groove : {false, true}) {
     WholeBodyController wa(tmin), wb(fnorm);
     const ControlInput in = groove ? groove_input(wa, kTheta) : wa.standing_input();
@@ -167,6 +198,7 @@ BOOST_AUTO_TEST_CASE(normal_alignment_brings_forces_towards_the_normals) {
   align.regularization = Regularization::kNormalAlignment;
   ControllerConfig fnorm;
   fnorm.regularization = Regularization::kForceNorm;
+  align.walk_tangent_weight = fnorm.walk_tangent_weight = 0.0;  // eq. 16 and W = I alone
   // Desired lateral acceleration so that the scene is not symmetric and tangential forces matter.
   WholeBodyController wa(align), wf(fnorm);
   ControlInput in = groove_input(wa, kTheta);
@@ -238,6 +270,7 @@ BOOST_AUTO_TEST_CASE(rows_match_the_grf_dev_problem_set) {
   const std::vector<steepwalk::qp::Problem> problems = steepwalk::qp::read_qp_file(path);
   BOOST_REQUIRE(!problems.empty());
   ControllerConfig cfg;
+  cfg.friction_pyramid = FrictionPyramid::kCircumscribed;  // the pyramid of the problem set (eq. 8 as printed)
   GrfOptimizer opt(cfg);
   int compared = 0, three = 0;
   for (std::size_t k = 0; k < problems.size(); k += 5) {

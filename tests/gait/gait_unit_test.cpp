@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -686,4 +687,98 @@ BOOST_AUTO_TEST_CASE(non_finite_input_holds_the_outputs) {
   BOOST_TEST(w.counters().invalid_inputs == 2u);
   w.update(r.robot.input(0.0), c);  // first usable input: stand where the robot is
   BOOST_TEST((c.desired.com_W - r.robot.input(0.0).com_W).norm() < 1e-12);
+}
+
+// Height on a slope (docs/gait.md): h_d measured at the CoM along gravity would stretch the hind legs of a robot
+// walking 15° uphill with its base level to the end of their reach; reach_limited_height lowers the CoM until every
+// stance foot, moved reach_margin_m further from and closer to its hip, is still reachable within the joint limits.
+BOOST_AUTO_TEST_CASE(height_keeps_every_stance_leg_a_reach_margin_on_a_slope) {
+  Rig r;
+  const auto margin_ok = [&](const gait::GaitInput& in, const Vec3& com_W, double margin) {
+    const Vec3 off_B = in.com_W - in.base_pos_W;  // base level, yaw 0: R = I
+    for (Leg l : model::kAllLegs) {
+      const Vec3 foot_B = in.foot_pos_W[static_cast<std::size_t>(l)] - com_W + off_B;
+      const Vec3 u = (foot_B - r.m.hip_position(l)).normalized();
+      for (double s : {1.0, -1.0}) {
+        Vec3 q = model::leg_joints(in.q, l);
+        if (r.m.inverse_kinematics(l, foot_B + s * margin * u, q) != model::HyqModel::IkStatus::kOk) return false;
+      }
+    }
+    return true;
+  };
+  // Flat ground: h_d is reachable with the margin, so eq. 12's height stays.
+  gait::GaitInput flat = r.robot.input(0.0);
+  double z_feet = 0.0;
+  for (const Vec3& f : flat.foot_pos_W) z_feet += f.z() / 4.0;
+  const double z_flat = r.walk.reach_limited_height(flat, flat.com_W.head<2>(), z_feet + r.cc.height_m, -1);
+  BOOST_TEST(z_flat == z_feet + r.cc.height_m);
+  BOOST_TEST(r.walk.counters().height_limits == 0u);
+
+  // 15° uphill along +x: every foot on the plane z = x tan 15° (the base stays level above the origin).
+  gait::GaitInput slope = flat;
+  const double k = std::tan(15.0 * std::numbers::pi / 180.0);
+  z_feet = 0.0;
+  for (Vec3& f : slope.foot_pos_W) {
+    f.z() += k * f.x();
+    z_feet += f.z() / 4.0;
+  }
+  const double z_hd = z_feet + r.cc.height_m;
+  const Vec3 hd_com(slope.com_W.x(), slope.com_W.y(), z_hd);
+  BOOST_TEST(!margin_ok(slope, hd_com, r.gc.reach_margin_m));  // the bug: h_d leaves the hind legs no margin
+  const double z = r.walk.reach_limited_height(slope, slope.com_W.head<2>(), z_hd, -1);
+  BOOST_TEST(z < z_hd - 0.01);
+  BOOST_TEST(z > z_hd - 0.25);
+  const Vec3 com(slope.com_W.x(), slope.com_W.y(), z);
+  BOOST_TEST(margin_ok(slope, com, r.gc.reach_margin_m));
+  BOOST_TEST(!margin_ok(slope, com + Vec3(0, 0, 0.005), r.gc.reach_margin_m));  // the highest 5 mm step that keeps it
+  BOOST_TEST(r.walk.counters().height_limits == 1u);
+  BOOST_TEST(r.walk.counters().reach_failures == 0u);
+
+  // Margin 0 is off: the wanted height is returned as it is.
+  gait::GaitConfig off;
+  off.reach_margin_m = 0.0;
+  Rig q(off);
+  BOOST_TEST(q.walk.reach_limited_height(slope, slope.com_W.head<2>(), z_hd, -1) == z_hd);
+  gait::GaitConfig bad;
+  bad.reach_margin_m = 0.3;
+  BOOST_CHECK_THROW(bad.validate(), std::invalid_argument);
+}
+
+// Sec. 3.3 on a slope rising along the walk (docs/gait.md, "Height on a slope"): stepL = stepLoff forward of the hip,
+// measured from the point of the foot's plane right below the hip, so the foothold lands stepLoff·cos θ ahead of
+// the hip horizontally, on the plane, at the lift-off's lateral coordinate.
+BOOST_AUTO_TEST_CASE(swing_target_is_step_length_from_below_the_hip_on_a_slope) {
+  Rig r;
+  const double theta = 15.0 * std::numbers::pi / 180.0;
+  const double k = std::tan(theta);
+  const Vec3 n(-std::sin(theta), 0.0, std::cos(theta));  // the plane z = x tan θ, rising towards +x
+  const auto on_slope = [&](double t) {
+    gait::GaitInput in = r.robot.input(t);
+    for (std::size_t i = 0; i < 4; ++i) {
+      in.foot_pos_W[i].z() += k * in.foot_pos_W[i].x();
+      in.normal_W[i] = n;
+    }
+    return in;
+  };
+  r.walk.walk(10.0);
+  gait::GaitInput lift{};
+  for (int tick = 0; tick < 20000 && r.walk.phase() != Phase::kSwing; ++tick) {
+    lift = on_slope(r.t);
+    r.walk.update(lift, r.ctrl);
+    r.robot.apply(r.walk, r.ctrl);
+    r.t += kDt;
+  }
+  BOOST_REQUIRE(r.walk.phase() == Phase::kSwing);
+  const int leg = r.walk.swing_leg();
+  BOOST_REQUIRE(leg >= 0);
+  const Vec3 p0 = lift.foot_pos_W[static_cast<std::size_t>(leg)];
+  const Vec3 hip = lift.base_pos_W + lift.R_WB * r.m.hip_position(static_cast<Leg>(leg));
+  const Vec3 p1 = r.walk.swing_target_W();
+  BOOST_TEST(std::abs(p1.x() - (hip.x() + r.cc.step_length_offset_m * std::cos(theta))) < 1e-9);
+  BOOST_TEST(std::abs(p1.y() - p0.y()) < 1e-9);
+  BOOST_TEST(std::abs((p1 - p0).dot(n)) < 1e-9);  // on the foot's plane
+  // The hip's own coordinate along the tilted direction would put it h·sin θ further forward.
+  const Vec3 fwd(std::cos(theta), 0.0, std::sin(theta));
+  const Vec3 hip_reading = p0 + ((hip - p0).dot(fwd) + r.cc.step_length_offset_m) * fwd;
+  BOOST_TEST(hip_reading.x() - p1.x() > 0.1);
 }

@@ -9,6 +9,10 @@
 #include <steepwalk/harness/run.hpp>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
 
 namespace harness = steepwalk::harness;
 
@@ -102,4 +106,44 @@ BOOST_AUTO_TEST_CASE(a_controller_that_cannot_be_created_is_a_failed_run) {
   BOOST_TEST(r.end_reason == "create_failed");
   BOOST_TEST(!r.pass);
   BOOST_TEST(r.controller_error.find("no_such_key") != std::string::npos);
+}
+
+// The controller knows the simulated actuators: run_walk writes the torque-limit mode into the controller's
+// sw_create file (model.torque_limit_model), and the clamp's limits (telemetry) follow it.
+BOOST_AUTO_TEST_CASE(the_torque_limit_mode_reaches_the_controller) {
+  struct Case {
+    harness::TorqueLimitMode mode;
+    const char* yaml;  // expected line of controller.yaml, or nullptr for none written
+  };
+  for (const Case& c : {Case{harness::TorqueLimitMode::kOff, "  torque_limit_model: none"},
+                        Case{harness::TorqueLimitMode::kLever, "  torque_limit_model: lever"},
+                        Case{harness::TorqueLimitMode::kOn, nullptr}}) {
+    harness::RunOptions o;
+    o.terrain = harness::TerrainKind::kFlat;
+    o.distance_m = 0.0;
+    o.max_time_s = 0.5;
+    o.torque_limits = c.mode;
+    o.output_dir = std::string("harness_stand_limits_") + harness::torque_limit_name(c.mode);
+    const harness::RunResult r = harness::run_walk(o);
+    BOOST_TEST_CONTEXT("mode " << harness::torque_limit_name(c.mode)) {
+      BOOST_TEST(r.pass);  // a stand holds in every mode
+      std::ifstream f(std::filesystem::path(o.output_dir) / "controller.yaml");
+      BOOST_REQUIRE(f.good());  // torque rows are on by default, so the file exists in every mode
+      std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+      if (c.yaml != nullptr) {
+        BOOST_TEST(text.find(std::string("model:\n") + c.yaml + "\n") != std::string::npos, text);
+      } else {
+        BOOST_TEST(text.find("model:") == std::string::npos, text);  // the default (urdf) is not written
+      }
+    }
+  }
+  // An extra YAML with its own model section then collides: the duplicate key is an error naming it.
+  harness::RunOptions o;
+  o.distance_m = 0.0;
+  o.max_time_s = 0.5;
+  o.torque_limits = harness::TorqueLimitMode::kOff;
+  o.controller_yaml = "model:\n  torque_limit_model: urdf\n";
+  const harness::RunResult r = harness::run_walk(o);
+  BOOST_TEST(r.end_reason == "create_failed");
+  BOOST_TEST(!r.controller_error.empty());
 }

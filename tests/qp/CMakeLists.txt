@@ -50,7 +50,7 @@ steepwalk_add_test(qp_certificate_unit
 steepwalk_add_test(qp_solver_fastpath
   SOURCES test_solver_fastpath.cpp
   LIBS steepwalk::qp steepwalk_testing
-  REQS SW-QP-080 SW-QP-081 SW-QP-082 SW-QP-083 SW-QP-084
+  REQS SW-QP-080 SW-QP-081 SW-QP-082 SW-QP-083 SW-QP-084 SW-QP-120 SW-QP-121
   LABELS qp unit property realtime
   ENV "RC_PARAMS=seed=20261214 max_success=300"
   TIMEOUT 300)

@@ -1,6 +1,8 @@
 // The fixed-size fast path of Solver<12, 20> / Solver<9, 15> (src/qp/fastpath.hpp): its certificate is the one
 // of certificate.hpp, it gives the general path's answers (random GRF-like problems and the whole GRF file, cold
-// and warm), it hands every input it does not handle to the general path, and it allocates nothing.
+// and warm), it hands every input it does not handle to the general path, it allocates nothing, and its test for
+// the block pattern of C is exact (block loops = dense loops bit for bit; a C without the pattern takes the dense
+// loops and still gets the general path's answer).
 #define BOOST_TEST_MODULE qp_solver_fastpath
 #define BOOST_TEST_DYN_LINK
 #include <boost/test/unit_test.hpp>
@@ -14,12 +16,16 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <memory>
 #include <ostream>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace steepwalk::qp {
@@ -205,8 +211,8 @@ BOOST_AUTO_TEST_CASE(fast_path_equals_general_on_grf_file) {
       worst_kkt = std::max(worst_kkt, rf.kkt.max());
     }
     BOOST_TEST_MESSAGE((warm ? "warm" : "cold") << ": fast path on " << fast_count << " of " << problems.size()
-                                                << ", worst |x_fast - x_general| / (1 + |x|) = " << worst << " (problem "
-                                                << worst_index << "), worst kkt = " << worst_kkt);
+                                                << ", worst |x_fast - x_general| / (1 + |x|) = " << worst
+                                                << " (problem " << worst_index << "), worst kkt = " << worst_kkt);
     // H has eigenvalues from 3e-6 to 80 (ANCHORS.md): cond ≈ 3e7, so two correct solvers agree to ~1e-8·(1+|x|);
     // measured: fast vs xstar 4.7e-9, general vs xstar 9.2e-9, fast vs general ≤ 9e-9.
     BOOST_TEST(worst <= 2e-8);
@@ -314,4 +320,208 @@ BOOST_AUTO_TEST_CASE(more_equalities_than_variables) {
   BOOST_TEST(r.status == qp::Status::kSolved, r.message.data());
   BOOST_TEST(!r.fast_path);
   BOOST_TEST(rel_diff(s.x(), xbar) <= 1e-9);
+}
+
+// ---- the block pattern of C (fastpath.hpp, BlockPattern): an exact test on every solve, dense loops without it ----
+
+namespace {
+
+template <int N, int M>
+using Fast = qp::detail::FastPath<N, M>;
+template <int N, int M>
+using FastAnswer = qp::detail::FastAnswer<N, M>;
+
+// True when a and b are the same double bit for bit (−0 ≠ +0; NaN never occurs here).
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+template <int N, int M>
+bool same_answer(const FastAnswer<N, M>& a, const FastAnswer<N, M>& b) {
+  bool same = same_bits(a.objective, b.objective) && a.active_count == b.active_count && a.iterations == b.iterations;
+  for (int i = 0; i < N; ++i) same = same && same_bits(a.x[i], b.x[i]) && same_bits(a.z[i], b.z[i]);
+  for (int k = 0; k < M; ++k) same = same && same_bits(a.y[k], b.y[k]);
+  for (int i = 0; i < a.active_count && same; ++i) same = a.active[i] == b.active[i];
+  return same && same_bits(a.kkt.stationarity, b.kkt.stationarity) && same_bits(a.kkt.primal, b.kkt.primal) &&
+         same_bits(a.kkt.dual_sign, b.kkt.dual_sign) && same_bits(a.kkt.complementarity, b.kkt.complementarity);
+}
+
+// Does entry (k, j) of an M-row, N-column C lie in a block of BlockPattern<N, M>?
+template <int N, int M>
+bool in_block(int k, int j) {
+  using B = qp::detail::BlockPattern<N, M>;
+  return k / B::kRows == j / B::kCols;
+}
+
+// q with a non-zero coupling term in every entry outside the foot blocks (|c| ≈ 0.02, a small perturbation of the
+// friction pyramids and normal-force rows): C then has no block pattern at all.
+template <int N, int M>
+Qp densify(const Qp& q, std::uint64_t seed) {
+  Qp d = q;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  for (int j = 0; j < N; ++j)
+    for (int k = 0; k < M; ++k)
+      if (!in_block<N, M>(k, j)) d.C(k, j) = 0.02 * nd(rng);
+  return d;
+}
+
+// Every problem of size N×M in the file, in file order, cold or warm (each FastPath warm-started from its own last
+// answer): the block loops and the dense loops give the same answer and certificate bit for bit.
+template <int N, int M>
+void compare_block_and_dense_loops(const std::vector<qp::Problem>& problems, bool warm) {
+  const auto blocks = std::make_unique<Fast<N, M>>();
+  const auto dense = std::make_unique<Fast<N, M>>();
+  dense->set_use_block_pattern(false);
+  const auto ab = std::make_unique<FastAnswer<N, M>>();
+  const auto ad = std::make_unique<FastAnswer<N, M>>();
+  std::vector<qp::ActiveConstraint> start_b, start_d;
+  const qp::Settings s;
+  int seen = 0, taken = 0, blocked = 0, same = 0;
+  for (const qp::Problem& p : problems) {
+    if (p.n() != N || p.m() != M) continue;
+    ++seen;
+    const bool tb =
+        blocks->solve(p.view(), s, warm ? start_b.data() : nullptr, warm ? static_cast<int>(start_b.size()) : 0, *ab);
+    const bool td =
+        dense->solve(p.view(), s, warm ? start_d.data() : nullptr, warm ? static_cast<int>(start_d.size()) : 0, *ad);
+    blocked += blocks->blocked() ? 1 : 0;
+    BOOST_TEST(!dense->blocked());
+    BOOST_TEST_CONTEXT(p.name << (warm ? " warm" : " cold")) {
+      BOOST_TEST(tb == td);
+      if (tb && td) {
+        ++taken;
+        const bool eq = same_answer(*ab, *ad);
+        BOOST_TEST(eq);
+        same += eq ? 1 : 0;
+      }
+    }
+    if (tb) start_b.assign(ab->active, ab->active + ab->active_count);
+    if (td) start_d.assign(ad->active, ad->active + ad->active_count);
+  }
+  BOOST_TEST_MESSAGE(N << "/" << M << (warm ? " warm" : " cold") << ": " << seen << " problems, block pattern found in "
+                       << blocked << ", fast path on " << taken << ", bit-identical answers " << same);
+  BOOST_TEST(seen > 800);
+  BOOST_TEST(blocked == seen);  // the GRF problems have the per-foot layout
+  BOOST_TEST(taken >= seen - seen / 25);
+}
+
+}  // namespace
+
+// SW-QP-120: on the GRF file the pattern is found in every problem, and the block loops answer exactly as the dense
+// loops do (x, y, z, objective, certificate, active set, iterations; cold and warm).
+BOOST_AUTO_TEST_CASE(block_loops_equal_dense_loops_on_grf_file) {
+  const std::vector<qp::Problem> problems = qp::read_qp_file(STEEPWALK_GRF_FILE);
+  for (const bool warm : {false, true}) {
+    compare_block_and_dense_loops<12, 20>(problems, warm);
+    compare_block_and_dense_loops<9, 15>(problems, warm);
+  }
+}
+
+namespace {
+
+template <int N, int M>
+void check_pattern_test_is_exact(int feet) {
+  const qp::Settings s;
+  const Qp base = random_grf(11, feet);
+  const auto fast = std::make_unique<Fast<N, M>>();
+  const auto a0 = std::make_unique<FastAnswer<N, M>>();
+  const auto a1 = std::make_unique<FastAnswer<N, M>>();
+  BOOST_TEST_REQUIRE(fast->solve(base.view(), s, nullptr, 0, *a0));
+  BOOST_TEST(fast->blocked());
+  // Entry (M−1, 0): outside every block for any number of feet ≥ 2 (last row, first foot's column).
+  const int k = M - 1, j = 0;
+  const bool outside = !in_block<N, M>(k, j);
+  BOOST_TEST_REQUIRE(outside);
+  Qp q = base;
+  q.C(k, j) = -0.0;  // still zero: the pattern holds and the answer is the same bit for bit
+  BOOST_TEST_REQUIRE(fast->solve(q.view(), s, nullptr, 0, *a1));
+  BOOST_TEST(fast->blocked());
+  BOOST_TEST(same_answer(*a0, *a1));
+  // The smallest subnormal is not zero: the dense loops run, and their answer is the general path's.
+  q.C(k, j) = std::numeric_limits<double>::denorm_min();
+  BOOST_TEST_REQUIRE(fast->solve(q.view(), s, nullptr, 0, *a1));
+  BOOST_TEST(!fast->blocked());
+  {
+    qp::Solver<N, M> general(N, M, general_only());
+    BOOST_TEST_REQUIRE(general.solve(q.view()).status == qp::Status::kSolved);
+    const Eigen::Map<const VectorXd> xf(a1->x, N);
+    BOOST_TEST(rel_diff(xf, general.x()) <= 1e-9);
+  }
+  // NaN or inf outside the blocks: not clean, so the general path names it.
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), kInf}) {
+    q.C(k, j) = bad;
+    BOOST_TEST(!fast->solve(q.view(), s, nullptr, 0, *a1));
+    BOOST_TEST(!fast->blocked());
+    BOOST_TEST((fast->reason() == Fast<N, M>::Reason::kInput));
+    qp::Solver<N, M> solver;
+    const qp::Result& r = solver.solve(q.view());
+    BOOST_TEST(r.status == qp::Status::kInvalidInput);
+    BOOST_TEST(!r.fast_path);
+    const std::string where = "C(" + std::to_string(k) + "," + std::to_string(j) + ")";
+    BOOST_TEST(std::string(r.message.data()).find(where) != std::string::npos, r.message.data());
+  }
+}
+
+}  // namespace
+
+// SW-QP-120: the pattern test is exact: −0 outside the blocks keeps it (same answer bit for bit), the smallest
+// subnormal breaks it (dense loops, the general path's answer), NaN and inf there reach the general path.
+BOOST_AUTO_TEST_CASE(block_pattern_test_is_exact) {
+  check_pattern_test_is_exact<12, 20>(4);
+  check_pattern_test_is_exact<9, 15>(3);
+}
+
+namespace {
+
+// Densified random GRF-like problems through Solver<N, M> (fast path on) and the general path, cold then warm:
+// the fast path takes them with the dense loops, gives the general path's optimum, and its certificate is
+// kkt_residuals() of its own answer.
+template <int N, int M>
+void check_dense_c(int feet) {
+  qp::Solver<N, M> fast, general(N, M, general_only());
+  const auto probe = std::make_unique<Fast<N, M>>();
+  const auto answer = std::make_unique<FastAnswer<N, M>>();
+  int solves = 0, fast_count = 0;
+  double worst_x = 0.0, worst_cert = 0.0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const Qp q = densify<N, M>(random_grf(1000 + seed, feet), seed);
+    probe->solve(q.view(), qp::Settings{}, nullptr, 0, *answer);
+    BOOST_TEST(!probe->blocked());
+    for (const bool warm : {false, true}) {
+      const qp::Result rf = fast.solve(q.view(), warm);
+      const qp::Result rg = general.solve(q.view(), warm);
+      BOOST_TEST_CONTEXT("seed " << seed << (warm ? " warm" : " cold")) {
+        BOOST_TEST_REQUIRE(rg.status == qp::Status::kSolved, rg.message.data());
+        BOOST_TEST(rf.status == qp::Status::kSolved, rf.message.data());
+        ++solves;
+        fast_count += rf.fast_path ? 1 : 0;
+        worst_x = std::max(worst_x, rel_diff(fast.x(), general.x()));
+        if (rf.fast_path) {
+          const qp::KktResiduals ref = qp::kkt_residuals(q.view(), fast.x(), fast.y(), fast.z());
+          // At the optimum every residual is round-off (≤ 1e-11); the two summation orders agree far below that.
+          for (const auto& [a, b] :
+               {std::pair{rf.kkt.stationarity, ref.stationarity}, std::pair{rf.kkt.primal, ref.primal},
+                std::pair{rf.kkt.dual_sign, ref.dual_sign}, std::pair{rf.kkt.complementarity, ref.complementarity}}) {
+            worst_cert = std::max(worst_cert, std::abs(a - b));
+          }
+          BOOST_TEST(rf.kkt.max() <= 1e-11);
+          BOOST_TEST(ref.max() <= 1e-11);
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE(N << "/" << M << " dense C: fast path on " << fast_count << " of " << solves
+                       << ", worst |x_fast - x_general| / (1 + |x|) = " << worst_x
+                       << ", worst |kkt_fast - kkt_residuals| = " << worst_cert);
+  BOOST_TEST(fast_count >= solves - solves / 10);
+  BOOST_TEST(worst_x <= 1e-9);
+  BOOST_TEST(worst_cert <= 1e-13);
+}
+
+}  // namespace
+
+// SW-QP-121: C without the block pattern (non-zeros in every entry outside the foot blocks) stays on the fast path
+// with the dense loops: the general path's optimum, and the certificate of certificate.hpp for its answer.
+BOOST_AUTO_TEST_CASE(dense_c_takes_dense_loops) {
+  check_dense_c<12, 20>(4);
+  check_dense_c<9, 15>(3);
 }

@@ -33,6 +33,11 @@ enum class Regularization : int {
 enum class FrictionPyramid : int {
   kCircumscribed = 0,  ///< |f·t_k| ≤ μ f_n, k = 1, 2 (eq. 8 as printed; its corners lie outside the cone)
   kInscribed = 1,      ///< |f·t_k| ≤ (μ/√2) f_n: every force of the pyramid lies inside the cone
+  /// |f·t₁| + |f·t₂| ≤ μ f_n: the square pyramid turned 45° about n, its edges on the cone along ±t₁ and ±t₂. Every
+  /// force lies inside the round cone (like kInscribed) but the full μ stays available along the wall's slope
+  /// (t₂) and along the walk (t₁). With μ below the true friction, a force inside the round cone of μ stays inside
+  /// the true cone for any normal error up to atan μ_true − atan μ (Sec. 4.2.1: μ 0.5 vs 1 → 18.4°).
+  kDiamond = 2,
 };
 
 /// The swing-leg joint law of eq. 10 (swing_leg.hpp).
@@ -59,6 +64,16 @@ struct ControllerConfig {
   double normal_alignment_kt1 = 10.0;      ///< K_t1 of eq. 16 (> 0; not in the paper)
   double normal_alignment_kt2 = 10.0;      ///< K_t2 of eq. 16 (> 0; not in the paper)
   FrictionPyramid friction_pyramid = FrictionPyramid::kCircumscribed;
+  /// κ ≥ 0 (not in the paper): adds κ t₁t₁ᵀ to each contact's block of W, a soft penalty on the friction component
+  /// along the walk. The groove holds the robot with the t₂ (slope) component; the t₁ component that torque
+  /// minimisation adds takes the force towards the circumscribed pyramid's corners, atan(√2 μ) = 35° off the
+  /// normal, outside the round cone of eq. 7, where a normal error of 18° leaves the true cone (docs/groove.md,
+  /// "Slope-estimate error"). Soft, so the feasible set (and the wrench tracking) is that of the pyramid. Applied
+  /// only with torque_limit_constraints: without the torque rows W_τ is the only torque protection (Sec. 5.3), and
+  /// diluting it raised the saturated ticks of a cost-only groove cycle from 2781 to 10566 (a 4.3 cm slip).
+  /// Default 0 (the paper's W): with κ = 0.05 the 60° groove with the torque limits off falls at 18 s (a 33 cm slip,
+  /// seeds 1–3; κ = 0.01 too), so it is an opt-in for a robot whose normals are uncertain (docs/groove.md).
+  double walk_tangent_weight = 0.0;
   double f_min_N = 0.0;                   ///< default lower bound on each normal force, N (≥ 0)
   double f_max_mass_multiple = 10.0;      ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
   bool torque_limit_constraints = false;  ///< add |τ_ff,i| ≤ τ_max(q) as hard QP rows (paper: off)
@@ -128,7 +143,7 @@ struct ControllerConfig {
 
 /// "force_norm", "torque_min", "normal_alignment"
 [[nodiscard]] const char* regularization_name(Regularization r) noexcept;
-/// "circumscribed", "inscribed"
+/// "circumscribed", "inscribed", "diamond"
 [[nodiscard]] const char* friction_pyramid_name(FrictionPyramid p) noexcept;
 /// "joint_pd", "inertia_scaled"
 [[nodiscard]] const char* swing_gains_name(SwingGains g) noexcept;

@@ -13,7 +13,8 @@
 //
 //     (t₁ − μ'n)ᵀ f ≤ 0,  (t₂ − μ'n)ᵀ f ≤ 0,  (−t₂ − μ'n)ᵀ f ≤ 0,  (−t₁ − μ'n)ᵀ f ≤ 0,  f_min ≤ nᵀ f ≤ f_max
 //
-// (eq. 8 with its ≥ 0 rows negated), μ' = μ for the circumscribed pyramid and μ/√2 for the inscribed one.
+// (eq. 8 with its ≥ 0 rows negated), μ' = μ for the circumscribed pyramid and μ/√2 for the inscribed one; the
+// diamond pyramid (FrictionPyramid::kDiamond) has the rows (±t₁ ± t₂ − μn)ᵀ f ≤ 0 instead (pyramid_rows()).
 // Optional torque-limit rows (ControllerConfig::torque_limit_constraints): −τ_max ≤ −J_iᵀ f_i ≤ τ_max for every
 // contact, appended after all friction rows. They are added lazily: the 5c-row problem is solved first on the
 // fast fixed-size solver; only if its answer violates a torque limit is the 8c-row problem solved, warm-started
@@ -82,19 +83,33 @@ struct GrfResult {
 /// walking direction is within 1e-6 of n, e_x is projected instead, then e_y); t₂ = n × t₁. n must be unit.
 void contact_tangents(const Vec3& normal_W, const Vec3& walk_direction_W, Vec3& t1_W, Vec3& t2_W) noexcept;
 
-/// The μ' of the pyramid rows: μ (circumscribed) or μ/√2 (inscribed).
+/// The μ' of the pyramid rows: μ (circumscribed, diamond) or μ/√2 (inscribed).
 [[nodiscard]] double pyramid_mu(double mu, FrictionPyramid pyramid) noexcept;
 
-/// Slacks of a force against one contact's five rows (pyramid rows with μ', then f_min and f_max of the normal
-/// row); the smallest is returned (N). ≥ 0 ⇔ inside the pyramid and the bounds.
-[[nodiscard]] double contact_margin(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
-                                    const Vec3& f_W) noexcept;
+/// The four pyramid rows of one contact as row vectors r_k (rᵀf ≤ 0), in the order of the rows: square pyramids
+/// (t₁ − μ'n), (t₂ − μ'n), (−t₂ − μ'n), (−t₁ − μ'n); diamond (t₁ + t₂ − μ'n), (t₁ − t₂ − μ'n), (−t₁ + t₂ − μ'n),
+/// (−t₁ − t₂ − μ'n).
+[[nodiscard]] std::array<Vec3, kPyramidRows> pyramid_rows(const Vec3& normal_W, const Vec3& t1_W, const Vec3& t2_W,
+                                                          double mu_eff, FrictionPyramid pyramid) noexcept;
 
-/// The point of the contact set nearest to f in the contact frame (t₁, t₂, n), component-wise: the normal
-/// component clamped to [f_min, f_max] (to f_max if the bounds cross), then each tangential component clamped to
-/// ±μ' f_n. The result satisfies the contact's rows whenever f_min ≤ f_max.
+/// The four edges (generators) of the same pyramid, each scaled to nᵀg = 1: n + μ'(±t₁ ± t₂) for the square
+/// pyramids, n ± μ't₁ and n ± μ't₂ for the diamond. Every force of the pyramid is a non-negative sum of them.
+[[nodiscard]] std::array<Vec3, kPyramidRows> pyramid_edges(const Vec3& normal_W, const Vec3& t1_W, const Vec3& t2_W,
+                                                           double mu_eff, FrictionPyramid pyramid) noexcept;
+
+/// Slacks of a force against one contact's five rows (pyramid rows with μ', then f_min and f_max of the normal
+/// row); the smallest is returned (N). ≥ 0 ⇔ inside the pyramid and the bounds. The pyramid slack is
+/// μ' f_n − max(|f·t₁|, |f·t₂|) for the square pyramids and μ' f_n − |f·t₁| − |f·t₂| for the diamond.
+[[nodiscard]] double contact_margin(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
+                                    const Vec3& f_W, FrictionPyramid pyramid = FrictionPyramid::kCircumscribed) noexcept;
+
+/// A point of the contact set near f in the contact frame (t₁, t₂, n): the normal component clamped to
+/// [f_min, f_max] (to f_max if the bounds cross), then for the square pyramids each tangential component clamped
+/// to ±μ' f_n (the nearest point), for the diamond the tangential part scaled down until |f·t₁| + |f·t₂| ≤ μ' f_n.
+/// The result satisfies the contact's rows whenever f_min ≤ f_max.
 [[nodiscard]] Vec3 project_to_contact_set(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
-                                          const Vec3& f_W) noexcept;
+                                          const Vec3& f_W,
+                                          FrictionPyramid pyramid = FrictionPyramid::kCircumscribed) noexcept;
 
 class GrfOptimizer {
  public:

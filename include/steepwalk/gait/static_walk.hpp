@@ -58,6 +58,13 @@ struct GaitConfig {
   // ---- height correction (Sec. 3.4, eq. 12) and stand ----
   bool height_correction = true;  ///< during load, spline the CoM height to h_d above the feet's mean centre height
   bool stand_recenter = true;     ///< entering stand after a walk or a halt: move the CoM over the 4 feet's centroid
+  /// Reach margin of every stance leg, m, [0, 0.2]: the CoM height (load: h_d above the feet's mean; move-CoM and the
+  /// stand's recentring: the height at the target) is lowered, in 5 mm steps, until each stance foot's Sec. 3.1
+  /// reference, moved this far further from and closer to its hip, is still within the leg's workspace and joint
+  /// limits. On a slope walked uphill with the base level the hind hips sit higher above their feet than the front
+  /// ones, and h_d measured at the CoM would stretch the hind legs to the end of their reach (docs/gait.md, "Height on
+  /// a slope"). 0 = off.
+  double reach_margin_m = 0.05;
 
   /// @throws std::invalid_argument naming the key, its value and the allowed range of the first bad parameter.
   void validate() const;
@@ -92,6 +99,8 @@ struct GaitCounters {
   std::uint64_t region_failures = 0;   ///< support-region LPs that failed (target: the feet's centroid)
   std::uint64_t ik_failures = 0;       ///< swing references the IK could not reach (previous reference held)
   std::uint64_t invalid_inputs = 0;    ///< ticks with a non-finite estimate (or μ ≤ 0): nothing advanced
+  std::uint64_t height_limits = 0;     ///< CoM heights lowered to keep every stance leg's reach margin
+  std::uint64_t reach_failures = 0;    ///< no height within 0.25 m below the wanted one kept the margin (unchanged)
 };
 
 class StaticWalk {
@@ -146,6 +155,10 @@ class StaticWalk {
   /// three feet, d from the midpoint of its largest edge towards the interior, then the 3-foot QP check (moving
   /// the target towards the region's centroid while it fails). Returns the target (W; z = the current desired).
   Vec3 plan_com_target(const GaitInput& in, model::Leg swing_leg) noexcept;
+  /// The highest CoM height (W z, m) ≤ z_max, in 5 mm steps down to z_max − 0.25 m, at which every leg but skip_leg
+  /// keeps reach_margin_m (GaitConfig) with the CoM at (com_xy, z) and the base level at the walk's yaw; z_max if
+  /// the margin is 0, if z_max already keeps it, or if no height does (counted as reach_failures).
+  double reach_limited_height(const GaitInput& in, const Vec2& com_xy, double z_max, int skip_leg) noexcept;
   /// True if the 3-foot GRF QP (stance = all legs but swing_leg, bounds f_min … 10 m) holds the weight with the
   /// CoM at com_W (W): certified and ‖A f − b‖ ≤ target_check_residual · m g.
   bool forces_exist(const GaitInput& in, model::Leg swing_leg, const Vec3& com_W) noexcept;

@@ -100,7 +100,13 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
     res.sim_log_path = (std::filesystem::path(o.output_dir) / "sim.csv").string();
   }
   const std::string variant = abi_variant_name(o.variant);
-  const bool custom_config = variant != "wbc" || !o.controller_yaml.empty() || o.torque_rows;
+  // The controller knows the robot's actuators: the run's torque-limit mode is also its model's (section `model`,
+  // key torque_limit_model), so its torque rows, clamp and saturation flags bound what the actuators can deliver.
+  const char* controller_limits = o.torque_limits == TorqueLimitMode::kOff     ? "none"
+                                  : o.torque_limits == TorqueLimitMode::kLever ? "lever"
+                                                                               : "urdf";
+  const bool custom_config =
+      variant != "wbc" || !o.controller_yaml.empty() || o.torque_rows || o.torque_limits != TorqueLimitMode::kOn;
   std::filesystem::path temp_config;
   if (custom_config) {
     const std::filesystem::path p =
@@ -113,6 +119,7 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
     if (variant != "wbc") f << "variant: " << variant << "\n";
     // (a `controller:` section of the extra YAML then must not repeat: the duplicate key is an error naming it)
     if (o.torque_rows) f << "controller:\n  torque_limit_constraints: true\n";
+    if (o.torque_limits != TorqueLimitMode::kOn) f << "model:\n  torque_limit_model: " << controller_limits << "\n";
     if (!o.controller_yaml.empty()) f << o.controller_yaml << (o.controller_yaml.back() == '\n' ? "" : "\n");
     f.close();
     config_path = p.string();

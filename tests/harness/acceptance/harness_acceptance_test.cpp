@@ -128,7 +128,8 @@ BOOST_AUTO_TEST_CASE(baselines) {
 }
 
 // 60° groove: walks with the torque limits off (the paper's simulation); with the limits on, reported honestly
-// (cost-only torque handling, then torque limits as hard QP rows); 50° with the lever model.
+// (cost-only torque handling, then torque limits as hard QP rows); 50° with the lever model, reported. In each the
+// controller's model knows the simulated actuators' limits (run_walk writes model.torque_limit_model).
 BOOST_AUTO_TEST_CASE(groove_60_and_torque_limits) {
   const std::string s = scenario();
   if (s == "groove60-limits-off") {
@@ -201,5 +202,19 @@ BOOST_AUTO_TEST_CASE(normal_error_18_degrees) {
   harness::RunOptions o = groove();
   o.normal_error_deg = s == "normal-error+18" ? 18.0 : -18.0;
   o.normal_error_mode = harness::NormalErrorMode::kSteeper;
+  expect_pass(run(o, s));
+}
+
+// The same −18° with the controller's opt-in walk_tangent_weight κ = 0.05 (SW-CTRL-121): the default controller
+// (κ = 0) slips 5.4 cm there. The controller section carries the torque rows itself (the harness writes its own
+// `controller:` section only for torque_rows, and a repeated section is an error).
+BOOST_AUTO_TEST_CASE(normal_error_18_degrees_with_tangent_weight) {
+  const std::string s = scenario();
+  if (s != "normal-error-18-tangent-weight") return;
+  harness::RunOptions o = groove();
+  o.normal_error_deg = -18.0;
+  o.normal_error_mode = harness::NormalErrorMode::kSteeper;
+  o.torque_rows = false;
+  o.controller_yaml = "controller:\n  torque_limit_constraints: true\n  walk_tangent_weight: 0.05\n";
   expect_pass(run(o, s));
 }
