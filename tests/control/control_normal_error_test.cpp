@@ -74,6 +74,27 @@ ControlInput believed_input(const WholeBodyController& wbc, double delta) {
   return in;
 }
 
+// Every leg in stance but `swing` (−1: all four).
+std::array<bool, 4> stance_without(int swing) {
+  std::array<bool, 4> stance{true, true, true, true};
+  if (swing >= 0) stance[static_cast<std::size_t>(swing)] = false;
+  return stance;
+}
+
+// The CoM over the centroid of the stance feet's contact points, at the stand's CoM height.
+Vec3 stance_centroid(const WholeBodyController& wbc, const ControlInput& in, const std::array<bool, 4>& stance) {
+  Vec3 com = Vec3::Zero();
+  int c = 0;
+  for (Leg l : kAllLegs)
+    if (stance[static_cast<std::size_t>(l)]) {
+      com += contact_point_W(wbc, in, l);
+      ++c;
+    }
+  com /= c;
+  com.z() = in.base_pos_W.z() + wbc.com_offset_B().z();
+  return com;
+}
+
 }  // namespace
 
 // Sec. 4.2.1 with the diamond pyramid: every force within atan μ of the believed normal, hence inside the true
@@ -91,17 +112,8 @@ BOOST_AUTO_TEST_CASE(diamond_pyramid_keeps_forces_inside_the_true_cone) {
       GrfOptimizer opt(cfg);
       double worst_true = 0.0, worst_believed = 0.0;
       for (int swing = -1; swing < 4; ++swing) {
-        std::array<bool, 4> stance{true, true, true, true};
-        if (swing >= 0) stance[static_cast<std::size_t>(swing)] = false;
-        Vec3 com = Vec3::Zero();
-        int c = 0;
-        for (Leg l : kAllLegs)
-          if (stance[static_cast<std::size_t>(l)]) {
-            com += contact_point_W(wbc, in, l);
-            ++c;
-          }
-        com /= c;
-        com.z() = in.base_pos_W.z() + wbc.com_offset_B().z();
+        const std::array<bool, 4> stance = stance_without(swing);
+        const Vec3 com = stance_centroid(wbc, in, stance);
         const GrfScene s = stance_scene(wbc, in, stance, com, 1.0);
         const GrfResult& r = opt.solve(s, false);
         BOOST_TEST(r.certified);
@@ -272,17 +284,9 @@ BOOST_AUTO_TEST_CASE(walk_tangent_weight_penalises_the_along_walk_friction) {
       cfg.walk_tangent_weight = w == 0 ? 0.0 : 0.5;
       GrfOptimizer opt(cfg);
       for (int swing = -1; swing < 4; ++swing) {
-        std::array<bool, 4> stance{true, true, true, true};
-        if (swing >= 0) stance[static_cast<std::size_t>(swing)] = false;
-        Vec3 com = Vec3::Zero();
-        int c = 0;
-        for (Leg l : kAllLegs)
-          if (stance[static_cast<std::size_t>(l)]) {
-            com += contact_point_W(wbc, in, l);
-            ++c;
-          }
-        com /= c;
-        com.z() = in.base_pos_W.z() + wbc.com_offset_B().z();
+        const std::array<bool, 4> stance = stance_without(swing);
+        const int c = swing >= 0 ? 3 : 4;
+        const Vec3 com = stance_centroid(wbc, in, stance);
         const GrfResult& r = opt.solve(stance_scene(wbc, in, stance, com, 1.0), false);
         BOOST_TEST(r.certified);
         BOOST_TEST(r.wrench_residual <= 1e-2 * wbc.mass_kg() * 9.81);
