@@ -13,6 +13,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <property.hpp>
+#include "qp_random.hpp"
 #include <steepwalk/qp/qp_file.hpp>
 #include <steepwalk/qp/solver.hpp>
 
@@ -35,37 +36,21 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTol = 1e-9;
 
-struct Qp {
-  MatrixXd H;
-  VectorXd g;
-  MatrixXd C;
-  VectorXd lo, hi, xlo, xhi;
-  VectorXd x_star;  // the optimum by construction
-  [[nodiscard]] qp::ProblemView view() const { return {H, g, C, lo, hi, xlo, xhi}; }
-};
+// A problem with its optimum by construction in xstar.
+using Qp = qp::Problem;
 
-struct Gen {
-  std::mt19937_64 rng;
-  explicit Gen(std::uint64_t seed) : rng(seed) {}
-  double normal() { return std::normal_distribution<double>(0.0, 1.0)(rng); }
-  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-  int integer(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
-};
+using qp::testing::Gen;
 
 // n variables, m rows; `mult_scale` sets the size of the multipliers (and so of g) against H·x* (the GRF problems
 // have |g| ≈ 1e4 with H ≈ 10: the round-off in x is then far above the feasibility tolerance of a unit problem).
 Qp degenerate_qp(std::uint64_t seed, int n, int m, double mult_scale) {
   Gen r(seed);
   Qp p;
-  MatrixXd M(n, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) M(i, j) = r.normal();
-  p.H = M.transpose() * M / n + 0.5 * MatrixXd::Identity(n, n);
-  p.H = 0.5 * (p.H + p.H.transpose()).eval();
-  p.x_star.resize(n);
+  p.H = qp::testing::random_spd(r, n, 0.5);
+  VectorXd& x_star = p.xstar.emplace(n);
   // A quarter of the optima sit at the origin with all data zero there (the finding: f_min = f_max = 0).
   const bool at_origin = r.integer(0, 3) == 0;
-  for (int i = 0; i < n; ++i) p.x_star(i) = at_origin ? 0.0 : r.uniform(-2.0, 2.0);
+  for (int i = 0; i < n; ++i) x_star(i) = at_origin ? 0.0 : r.uniform(-2.0, 2.0);
   p.C.setZero(m, n);
   p.lo = VectorXd::Constant(m, -kInf);
   p.hi = VectorXd::Constant(m, kInf);
@@ -97,7 +82,7 @@ Qp degenerate_qp(std::uint64_t seed, int n, int m, double mult_scale) {
         p.C(k, r.integer(0, n - 1)) += 1.0;
         break;
     }
-    const double v = p.C.row(k).dot(p.x_star);
+    const double v = p.C.row(k).dot(x_star);
     switch (r.integer(0, 5)) {
       case 0:  // active lower side (y ≤ 0), upper side away or absent
         p.lo(k) = v;
@@ -125,7 +110,7 @@ Qp degenerate_qp(std::uint64_t seed, int n, int m, double mult_scale) {
   p.xlo = VectorXd::Constant(n, -kInf);
   p.xhi = VectorXd::Constant(n, kInf);
   for (int j = 0; j < n; ++j) {
-    const double v = p.x_star(j);
+    const double v = x_star(j);
     switch (r.integer(0, 5)) {
       case 0:  // pinned: xlo = xhi
         p.xlo(j) = p.xhi(j) = v;
@@ -149,7 +134,7 @@ Qp degenerate_qp(std::uint64_t seed, int n, int m, double mult_scale) {
     }
   }
   // Stationarity at x*: Hx* + g + Cᵀy + z = 0.
-  p.g = -(p.H * p.x_star + p.C.transpose() * y + z);
+  p.g = -(p.H * x_star + p.C.transpose() * y + z);
   return p;
 }
 
@@ -192,7 +177,7 @@ Qp grf_all_feet_unloaded(std::uint64_t seed) {
   p.g = -(A.transpose() * (s_w.asDiagonal() * b));
   p.xlo = VectorXd::Constant(n, -kInf);
   p.xhi = VectorXd::Constant(n, kInf);
-  p.x_star = VectorXd::Zero(n);
+  p.xstar = VectorXd::Zero(n);
   return p;
 }
 
@@ -204,7 +189,7 @@ template <class S>
 void check_certified(S& s, const Qp& p, const char* label) {
   // ‖x − x*‖ ≤ √(ε·cond)·(1 + ‖x*‖)-ish for an ε-KKT point; cond(H) ≤ (λ_max)/0.5 here.
   const double lmax = p.H.cwiseAbs().rowwise().sum().maxCoeff();
-  const double x_tol = 1e-6 * std::sqrt(1.0 + lmax) * (1.0 + p.x_star.lpNorm<Eigen::Infinity>());
+  const double x_tol = 1e-6 * std::sqrt(1.0 + lmax) * (1.0 + p.xstar->lpNorm<Eigen::Infinity>());
   for (const bool warm : {false, true}) {
     const qp::Result& r = s.solve(p.view(), warm);
     RC_LOG() << label << (warm ? " warm: " : " cold: ") << qp::status_name(r.status) << ", " << r.iterations
@@ -215,7 +200,7 @@ void check_certified(S& s, const Qp& p, const char* label) {
     RC_ASSERT(r.status == qp::Status::kSolved);
     RC_ASSERT(r.kkt.max() <= kTol);
     RC_ASSERT(qp::kkt_residuals(p.view(), s.x(), s.y(), s.z()).max() <= kTol);
-    RC_ASSERT((s.x() - p.x_star).template lpNorm<Eigen::Infinity>() <= x_tol);
+    RC_ASSERT((s.x() - *p.xstar).template lpNorm<Eigen::Infinity>() <= x_tol);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <property.hpp>
+#include "qp_random.hpp"
 #include <steepwalk/qp/solver.hpp>
 
 #include <algorithm>
@@ -36,23 +37,13 @@ struct Qp {
   [[nodiscard]] qp::ProblemView view() const { return {H, g, C, lo, hi, xlo, xhi}; }
 };
 
-struct Gen {
-  std::mt19937_64 rng;
-  explicit Gen(std::uint64_t seed) : rng(seed) {}
-  double normal() { return std::normal_distribution<double>(0.0, 1.0)(rng); }
-  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-  int integer(int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
-};
+using qp::testing::Gen;
 
 // Feasible random problem with n variables and m rows; `bounded` rows all get a finite upper side.
 Qp random_qp(std::uint64_t seed, int n, int m, bool all_rows_have_hi = false) {
   Gen r(seed);
   Qp p;
-  MatrixXd M(n, n);
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) M(i, j) = r.normal();
-  p.H = M.transpose() * M / n + 0.1 * MatrixXd::Identity(n, n);
-  p.H = 0.5 * (p.H + p.H.transpose()).eval();
+  p.H = qp::testing::random_spd(r, n, 0.1);
   p.x0.resize(n);
   for (int i = 0; i < n; ++i) p.x0(i) = r.uniform(-1.0, 1.0);
   p.g.resize(n);
