@@ -2027,7 +2027,7 @@ requirements:
     tests: [control_groove, control_grf_properties, control_config, control_normal_error]
   - id: SW-CTRL-121
     statement: >-
-      The controller key walk_tangent_weight κ (≥ 0; default 0, an opt-in) adds κ t₁t₁ᵀ to each contact's block of the
+      The controller key walk_tangent_weight κ (≥ 0; default 0.005; 0 is the paper's W) adds κ t₁t₁ᵀ to each contact's block of the
       regulariser W of eq. 6 when the torque rows are on (torque_limit_constraints; without them W stays the paper's,
       its only torque protection): a soft penalty on the along-walk friction component, which torque minimisation uses to
       save torque and which takes the force towards the circumscribed pyramid's corners (35° off the normal). It
@@ -2035,7 +2035,7 @@ requirements:
       the largest |f·t₁|/f_n of the stand and the 3-foot stances does not grow with it.
     source: "paper Sec. 4.2.1 (tolerance to slope-estimation errors of up to 18°), Sec. 5.4 (forces away from the cone boundaries); issue 5 §3"
     verification: "test: the W block is exactly the regulariser plus κ t₁t₁ᵀ; the t₁ share with κ = 0 and 0.5 for force_norm and torque_min; the key's default, parsing and range; the diamond pyramid's round-cone bound at δ = −18…18°"
-    tests: [control_normal_error, control_config, harness_accept_normal-error-18-tangent-weight]
+    tests: [control_normal_error, control_config, harness_accept_normal-error-18]
   - id: SW-CTRL-122
     statement: >-
       Static analysis of the +18° case: at the paper's stand pose in the 50° groove, the smallest uniform fraction of
@@ -2050,11 +2050,10 @@ requirements:
     statement: >-
       Acceptance (issue 5 §3): with the controller's normals turned 18° towards the vertical ("steeper" mode with
       δ = −18°: the controller believes 32° walls) HyQ walks the 50° groove 2.5 m and passes every judge criterion
-      with the controller's walk_tangent_weight set to 0.05 (SW-CTRL-121; an opt-in: the default controller, κ = 0,
-      passes −14° and slips 5.4 cm at −18°).
+      with the default controller (walk_tangent_weight κ = 0.005, SW-CTRL-121; with κ = 0 one stance slips 5.4 cm).
     source: "issue 5 §3 (slope-estimate error); paper Sec. 4.2.1"
-    verification: "test: the acceptance walk normal-error-18-tangent-weight, judged from the simulator's ground truth"
-    tests: [harness_accept_normal-error-18-tangent-weight]
+    verification: "test: the acceptance walk normal-error-18, judged from the simulator's ground truth"
+    tests: [harness_accept_normal-error-18]
 
   # Requirements drafted by helper "qp4": the block pattern of C on the fixed-size fast path (src/qp/fastpath.hpp,
   # issue 2 §4). IDs SW-QP-120..139.

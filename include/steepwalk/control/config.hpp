@@ -71,9 +71,12 @@ struct ControllerConfig {
   /// "Slope-estimate error"). Soft, so the feasible set (and the wrench tracking) is that of the pyramid. Applied
   /// only with torque_limit_constraints: without the torque rows W_τ is the only torque protection (Sec. 5.3), and
   /// diluting it raised the saturated ticks of a cost-only groove cycle from 2781 to 10566 (a 4.3 cm slip).
-  /// Default 0 (the paper's W): with κ = 0.05 the 60° groove with the torque limits off falls at 18 s (a 33 cm slip,
-  /// seeds 1–3; κ = 0.01 too), so it is an opt-in for a robot whose normals are uncertain (docs/groove.md).
-  double walk_tangent_weight = 0.0;
+  /// Default 0.005, a third of W_τ's HFE block (≈ 0.015 per N² through a 0.55 m lever): the −18° walk
+  /// passes from 0.002 on (docs/groove.md). Larger κ buys friction margin with torque, the torque minimisation
+  /// being diluted: on the 60° groove with unlimited actuators the largest HAA torque is 242 N m with κ = 0, 272 with
+  /// 0.005, 302 with 0.01 and 471 with 0.05 (beyond 300 the safety monitor's measured-torque range,
+  /// max_joint_torque_Nm, stops the robot: the 18 s "fall" of κ = 0.05 there). 0 = the paper's W.
+  double walk_tangent_weight = 0.005;
   double f_min_N = 0.0;                   ///< default lower bound on each normal force, N (≥ 0)
   double f_max_mass_multiple = 10.0;      ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
   bool torque_limit_constraints = false;  ///< add |τ_ff,i| ≤ τ_max(q) as hard QP rows (paper: off)

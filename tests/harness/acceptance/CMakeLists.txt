@@ -6,12 +6,9 @@
 # detected; groove60-limits-on and groove50-lever report without asserting a verdict). uphill15 passes since the
 # walk keeps every stance leg a reach margin and measures stepLoff from below the hip (docs/gait.md, "Height on a
 # slope"); groove60-limits-off since the controller's model knows the run's torque limits (sw_create
-# model.torque_limit_model, docs/configuration.md); normal-error-18-tangent-weight (believes 32°) with the opt-in
-# walk_tangent_weight 0.05, which keeps the commanded forces off the circumscribed pyramid's corners. NOT
+# model.torque_limit_model, docs/configuration.md); normal-error-18 (believes 32°) since the controller's
+# walk_tangent_weight (default 0.005) keeps the commanded forces off the circumscribed pyramid's corners. NOT
 # registered, failing with the defaults (numbers of the last runs, docs/groove.md):
-#  - normal-error-18 with the default controller (walk_tangent_weight 0): walks 2.517 m but one RH stance slips
-#    5.4 cm (commanded 46.7° off the true normal); −14° passes. κ = 0.05 as the default would fix it, but then
-#    groove60-limits-off falls at 18 s (33 cm slip, seeds 1–3; κ = 0.01 too), cause not yet found;
 #  - normal-error+18 ("steeper": the controller believes 68° walls): impossible under HyQ's limits. Static analysis
 #    (control_normal_error): the best CoM anywhere in a 3-foot support triangle needs 1.045 of τ_max (157 N m) for
 #    forces in the believed cones; the walk stalls at 0.056 m, 91.5 % SW_OK (wrench residual). +5 (2.54 m but
@@ -51,12 +48,12 @@ add_test(NAME harness_accept_slope50 COMMAND harness_acceptance_build_only WORKI
 steepwalk_test_properties(harness_accept_slope50 REQS SW-HARN-001 SW-HARN-101 LABELS acceptance
                           ENV "STEEPWALK_ACCEPT=slope50" TIMEOUT 900)
 # Slope-estimate error (issue 5 §3): normals turned 18° towards the vertical (the controller believes 32° walls),
-# with the controller's opt-in walk_tangent_weight 0.05, which keeps the forces off the pyramid's corners
-# (SW-CTRL-121). The default controller (κ = 0) fails there (below).
-add_test(NAME harness_accept_normal-error-18-tangent-weight COMMAND harness_acceptance_build_only
+# the default controller (walk_tangent_weight 0.005 keeps the forces off the circumscribed pyramid's corners,
+# SW-CTRL-121).
+add_test(NAME harness_accept_normal-error-18 COMMAND harness_acceptance_build_only
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-steepwalk_test_properties(harness_accept_normal-error-18-tangent-weight REQS SW-HARN-001 SW-HARN-120 SW-CTRL-121
-                          LABELS acceptance ENV "STEEPWALK_ACCEPT=normal-error-18-tangent-weight" TIMEOUT 900)
+steepwalk_test_properties(harness_accept_normal-error-18 REQS SW-HARN-001 SW-HARN-120 SW-CTRL-121
+                          LABELS acceptance ENV "STEEPWALK_ACCEPT=normal-error-18" TIMEOUT 900)
 foreach(seed 1 2 3 4 5 6 7 8 9 10)
   add_test(NAME harness_accept_groove50_seed${seed} COMMAND harness_acceptance_build_only
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -204,17 +204,3 @@ BOOST_AUTO_TEST_CASE(normal_error_18_degrees) {
   o.normal_error_mode = harness::NormalErrorMode::kSteeper;
   expect_pass(run(o, s));
 }
-
-// The same −18° with the controller's opt-in walk_tangent_weight κ = 0.05 (SW-CTRL-121): the default controller
-// (κ = 0) slips 5.4 cm there. The controller section carries the torque rows itself (the harness writes its own
-// `controller:` section only for torque_rows, and a repeated section is an error).
-BOOST_AUTO_TEST_CASE(normal_error_18_degrees_with_tangent_weight) {
-  const std::string s = scenario();
-  if (s != "normal-error-18-tangent-weight") return;
-  harness::RunOptions o = groove();
-  o.normal_error_deg = -18.0;
-  o.normal_error_mode = harness::NormalErrorMode::kSteeper;
-  o.torque_rows = false;
-  o.controller_yaml = "controller:\n  torque_limit_constraints: true\n  walk_tangent_weight: 0.05\n";
-  expect_pass(run(o, s));
-}
