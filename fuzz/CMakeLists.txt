@@ -28,14 +28,7 @@ steepwalk_add_fuzzer(fuzz_qp SOURCES fuzz_qp.cpp LIBS steepwalk::qp)
 
 # The C ABI (src/abi/, shared library target `steepwalk`) arrives with issue 3; the target appears once it exists.
 if(TARGET steepwalk)
-  # clang links the sanitizer and libFuzzer runtimes into the executable only, so an instrumented shared library
-  # has undefined __asan_*/__ubsan_*/__sanitizer_cov_* references that the executable resolves at load time:
-  # --no-undefined (src/abi/CMakeLists.txt) cannot hold in this build. The Release and gcc builds keep it.
-  get_target_property(abi_link_options steepwalk LINK_OPTIONS)
-  if(abi_link_options)
-    list(FILTER abi_link_options EXCLUDE REGEX "no-undefined")
-    set_property(TARGET steepwalk PROPERTY LINK_OPTIONS "${abi_link_options}")
-  endif()
+  # (src/abi/CMakeLists.txt drops --no-undefined under clang's sanitizers: the executable provides the runtimes.)
   steepwalk_add_fuzzer(fuzz_abi SOURCES fuzz_abi.cpp LIBS steepwalk steepwalk::model)
 else()
   message(STATUS "fuzz: no target 'steepwalk' (the C ABI) yet; fuzz_abi is not built")

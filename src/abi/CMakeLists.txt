@@ -13,7 +13,11 @@ target_include_directories(steepwalk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_D
                                             $<INSTALL_INTERFACE:include>)
 target_link_libraries(steepwalk PRIVATE steepwalk::gait steepwalk::control steepwalk::estimation steepwalk::safety
                                         steepwalk::model steepwalk::qp yaml-cpp)
-target_link_options(steepwalk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map"
-                                      "LINKER:--no-undefined")
+target_link_options(steepwalk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
+# Every symbol resolved at link time, except under clang's sanitizers: clang links the ASan/UBSan runtimes into
+# executables only, so a sanitized shared library leaves them undefined for the executable to provide.
+if(NOT (STEEPWALK_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang"))
+  target_link_options(steepwalk PRIVATE "LINKER:--no-undefined")
+endif()
 steepwalk_warnings(steepwalk)
 set_property(GLOBAL APPEND PROPERTY STEEPWALK_EXPORTED_TARGETS steepwalk)

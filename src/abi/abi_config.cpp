@@ -1,10 +1,10 @@
 // The sw_create configuration file (abi_config.hpp).
 #include "abi_config.hpp"
+#include <steepwalk/control/config_file.hpp>
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <variant>
@@ -200,18 +200,6 @@ void in_section(const char* section, F&& f) {
 
 }  // namespace
 
-const char* torque_limit_assumption_name(TorqueLimitAssumption a) noexcept {
-  switch (a) {
-    case TorqueLimitAssumption::kUrdf:
-      return "urdf";
-    case TorqueLimitAssumption::kLever:
-      return "lever";
-    case TorqueLimitAssumption::kNone:
-      return "none";
-  }
-  return "unknown";
-}
-
 void ModelConfig::validate() const {
   if (torque_limit_model != TorqueLimitAssumption::kUrdf && torque_limit_model != TorqueLimitAssumption::kLever &&
       torque_limit_model != TorqueLimitAssumption::kNone) {
@@ -308,15 +296,8 @@ AbiConfig AbiConfig::from_yaml_string(std::string_view yaml) {
 }
 
 AbiConfig AbiConfig::from_yaml_file(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument("sw_create config: cannot read file '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  try {
-    return from_yaml_string(ss.str());
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(e.what()) + " (in " + path + ")");
-  }
+  return control::parse_config_file(path, "sw_create config",
+                                    [](const std::string& text) { return from_yaml_string(text); });
 }
 
 }  // namespace steepwalk::abi

@@ -40,9 +40,6 @@ struct ModelConfig {
   [[nodiscard]] model::ModelParameters parameters() const;
 };
 
-/// The YAML spelling of a torque-limit assumption (urdf, lever, none).
-const char* torque_limit_assumption_name(TorqueLimitAssumption a) noexcept;
-
 struct AbiConfig {
   control::ControllerVariant variant = control::ControllerVariant::kWbc;  ///< `variant`
   control::BaselineGains baseline_gains{};                                ///< `baseline` section

@@ -1,12 +1,12 @@
 // ControllerConfig: defaults (Table 1), validation and the YAML loader (config.hpp, docs/configuration.md).
 #include <steepwalk/control/config.hpp>
+#include <steepwalk/control/config_file.hpp>
 
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <limits>
 #include <sstream>
@@ -390,15 +390,7 @@ ControllerConfig ControllerConfig::from_yaml_string(std::string_view yaml) {
 }
 
 ControllerConfig ControllerConfig::from_yaml_file(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument("ControllerConfig: cannot read file '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  try {
-    return from_yaml_string(ss.str());
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string(e.what()) + " (in " + path + ")");
-  }
+  return parse_config_file(path, "ControllerConfig", [](const std::string& text) { return from_yaml_string(text); });
 }
 
 }  // namespace steepwalk::control

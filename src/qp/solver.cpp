@@ -800,18 +800,6 @@ struct Solver<MaxN, MaxM>::Workspace {
     act_sigma.head(q) = from.act_sigma.head(q);
     act_eq.head(q) = from.act_eq.head(q);
   }
-  [[nodiscard]] bool same_active_as_best() const noexcept {
-    if (q != best_snap.q) return false;
-    for (int i = 0; i < q; ++i) {
-      bool found = false;
-      for (int j = 0; j < best_snap.q && !found; ++j) {
-        found = best_snap.act_k(j) == act_k(i) && best_snap.act_sigma(j) == act_sigma(i);
-      }
-      if (!found) return false;
-    }
-    return true;
-  }
-
   void store_active_set() noexcept {
     active_out_count = q;
     for (int i = 0; i < q; ++i) {

@@ -13,6 +13,11 @@ add_executable(abi_c_consumer abi_c_consumer.c)
 target_link_libraries(abi_c_consumer PRIVATE steepwalk::steepwalk m)
 set_target_properties(abi_c_consumer PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 target_compile_options(abi_c_consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
+if(STEEPWALK_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # The C program links the sanitizer runtimes for the library (src/abi/CMakeLists.txt), which needs UBSan's C++
+  # part (vptr checks): clang++ as the linker brings it; the source stays C11.
+  set_target_properties(abi_c_consumer PROPERTIES LINKER_LANGUAGE CXX)
+endif()
 add_test(NAME abi_c_consumer COMMAND abi_c_consumer ${CMAKE_CURRENT_BINARY_DIR}/groove_fixture.txt)
 steepwalk_test_properties(abi_c_consumer REQS SW-ABI-001 SW-ABI-002 SW-ABI-020 SW-CTRL-033 LABELS abi TIMEOUT 300)
 set_tests_properties(abi_c_consumer PROPERTIES FIXTURES_REQUIRED abi_groove)

@@ -11,6 +11,8 @@
 
 #include <Eigen/Geometry>
 
+#include <draw.hpp>
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -19,6 +21,8 @@ namespace {
 
 using namespace steepwalk::control;
 using namespace steepwalk::control::test;
+using steepwalk::test::draw_vec2;
+using steepwalk::test::draw_vec3;
 using steepwalk::model::kAllLegs;
 using steepwalk::model::HyqModel;
 
@@ -28,15 +32,19 @@ Mat3 rot(double angle, const Vec3& axis) { return Eigen::AngleAxisd(angle, axis.
 ControlInput perturbed(const WholeBodyController& wbc, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   ControlInput in = wbc.standing_input();
-  in.R_WB = rot(0.2 * std::abs(u(rng)) + 0.01, Vec3(u(rng), u(rng), u(rng)));
-  in.base_pos_W += Vec3(0.1 * u(rng), 0.1 * u(rng), 0.03 * u(rng));
-  in.base_vel_W = Vec3(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng));
-  in.omega_W = Vec3(0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng));
+  const Vec3 axis = draw_vec3(u, rng);
+  in.R_WB = rot(0.2 * std::abs(u(rng)) + 0.01, axis);
+  in.base_pos_W += draw_vec3(u, rng, 0.1, 0.1, 0.03);
+  in.base_vel_W = draw_vec3(u, rng, 0.1, 0.1, 0.1);
+  in.omega_W = draw_vec3(u, rng, 0.2, 0.2, 0.2);
   for (int j = 0; j < 12; ++j) {
     in.q[j] += 0.1 * u(rng);
     in.qd[j] = 0.3 * u(rng);
   }
-  for (auto& n : in.normal_W) n = (Vec3::UnitZ() + 0.3 * Vec3(u(rng), u(rng), 0.0)).normalized();
+  for (auto& n : in.normal_W) {
+    const Eigen::Vector2d t = draw_vec2(u, rng);
+    n = (Vec3::UnitZ() + 0.3 * Vec3(t.x(), t.y(), 0.0)).normalized();
+  }
   in.mu = {0.8, 0.8, 0.8, 0.8};
   return in;
 }
@@ -82,7 +90,7 @@ BOOST_AUTO_TEST_CASE(rotation_vector_is_the_inverse_of_angle_axis) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int k = 0; k < 200; ++k) {
-    const Vec3 axis = Vec3(u(rng), u(rng), u(rng)).normalized();
+    const Vec3 axis = draw_vec3(u, rng).normalized();
     const double angle = (k < 5) ? 1e-9 * k : (k < 10 ? std::numbers::pi - 1e-7 * (k - 5) : std::abs(u(rng)) * 3.1);
     const Vec3 e = rotation_vector(rot(angle, axis));
     BOOST_TEST((e - angle * axis).norm() < 1e-8);
@@ -193,11 +201,11 @@ BOOST_AUTO_TEST_CASE(stance_references_keep_world_fixed_feet_fixed) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 50; ++trial) {
-    const Vec3 dx(0.05 * u(rng), 0.05 * u(rng), 0.04 * u(rng));
-    const Vec3 axis(u(rng), u(rng), u(rng));
+    const Vec3 dx = draw_vec3(u, rng, 0.05, 0.05, 0.04);
+    const Vec3 axis = draw_vec3(u, rng);
     const double ang = 0.15 * std::abs(u(rng));
-    const Vec3 vel(0.1 * u(rng), 0.1 * u(rng), 0.1 * u(rng));
-    const Vec3 om(0.2 * u(rng), 0.2 * u(rng), 0.2 * u(rng));
+    const Vec3 vel = draw_vec3(u, rng, 0.1, 0.1, 0.1);
+    const Vec3 om = draw_vec3(u, rng, 0.2, 0.2, 0.2);
     auto refs = [&](double t, ControlOutput& o) {
       ControlInput k = in;  // the measured state stays put; only the desired base pose moves
       k.desired.com_W = in.desired.com_W + dx + t * vel;

@@ -7,6 +7,8 @@
 #define BOOST_TEST_DYN_LINK
 #include <boost/test/unit_test.hpp>
 
+#include <draw.hpp>
+
 #include <cstdint>
 #include <random>
 
@@ -164,7 +166,7 @@ class Walk {
 // Small rotation with independent normal components of standard deviation sigma (rad).
 Mat3 noise_rotation(std::mt19937_64& rng, double sigma) {
   std::normal_distribution<double> n(0.0, sigma);
-  const Vec3 r(n(rng), n(rng), n(rng));
+  const Vec3 r = steepwalk::test::draw_vec3(n, rng);
   const double a = r.norm();
   return a > 0.0 ? steepwalk::model::rotation_about_axis(r / a, a) : Mat3::Identity();
 }
@@ -176,7 +178,7 @@ WalkResult run_walk(const WalkOptions& o) {
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   const double k = o.noise ? 1.0 : 0.0;
-  const auto noise3 = [&](double sigma) -> Vec3 { return Vec3(unit(rng), unit(rng), unit(rng)) * (k * sigma); };
+  const auto noise3 = [&](double sigma) -> Vec3 { return steepwalk::test::draw_vec3(unit, rng) * (k * sigma); };
 
   const auto steps = static_cast<long>(std::llround(o.distance_m / o.speed_mps / o.dt_s));
   WalkResult res;

@@ -4,6 +4,8 @@
 #define BOOST_TEST_DYN_LINK
 #include <boost/test/unit_test.hpp>
 
+#include <draw.hpp>
+
 #include <random>
 
 #include "estimation_test_support.hpp"
@@ -111,8 +113,8 @@ BOOST_AUTO_TEST_CASE(standing_with_a_biased_imu_does_not_drift) {
   double max_speed = 0.0;
   for (int k = 1; k <= 20000; ++k) {
     se::SensorFrame s = st::static_frame(m, 1e-3 * k, q, R_WB, st::standing_forces(m));
-    s.acc_B += bias + 0.05 * Vec3(unit(rng), unit(rng), unit(rng));
-    s.gyro_B += 5e-3 * Vec3(unit(rng), unit(rng), unit(rng));
+    s.acc_B += bias + 0.05 * steepwalk::test::draw_vec3(unit, rng);
+    s.gyro_B += 5e-3 * steepwalk::test::draw_vec3(unit, rng);
     est.update(s, st::flat_normals());
     max_drift = std::max(max_drift, (est.state().base_pos_W - p0).norm());
     max_speed = std::max(max_speed, est.state().base_vel_W.norm());

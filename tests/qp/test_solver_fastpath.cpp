@@ -16,6 +16,8 @@
 
 #include <Eigen/Geometry>
 
+#include <draw.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -59,7 +61,7 @@ Qp random_grf(std::uint64_t seed, int feet) {
   const int n = 3 * feet, m = 5 * feet;
   MatrixXd A(6, n);
   for (int f = 0; f < feet; ++f) {
-    const Eigen::Vector3d p(0.4 * nd(rng), 0.3 * nd(rng), -0.55 + 0.05 * nd(rng));
+    const Eigen::Vector3d p = steepwalk::test::draw_vec3(nd, rng, 0.4, 0.3, 0.05) + Eigen::Vector3d(0.0, 0.0, -0.55);
     A.block(0, 3 * f, 3, 3).setIdentity();
     Eigen::Matrix3d skew;
     skew << 0, -p.z(), p.y(), p.z(), 0, -p.x(), -p.y(), p.x(), 0;
@@ -77,7 +79,8 @@ Qp random_grf(std::uint64_t seed, int feet) {
   q.hi = VectorXd::Zero(m);
   const double mu = 0.4 + 0.6 * ud(rng);
   for (int f = 0; f < feet; ++f) {
-    Eigen::Vector3d nrm(0.5 * nd(rng), 0.5 * nd(rng), 1.0);
+    const Eigen::Vector2d t = steepwalk::test::draw_vec2(nd, rng, 0.5, 0.5);
+    Eigen::Vector3d nrm(t.x(), t.y(), 1.0);
     nrm.normalize();
     const Eigen::Vector3d t1 = nrm.cross(Eigen::Vector3d::UnitY()).normalized();
     const Eigen::Vector3d t2 = nrm.cross(t1);

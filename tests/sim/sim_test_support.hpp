@@ -5,6 +5,8 @@
 #include <steepwalk/model/hyq_model.hpp>
 #include <steepwalk/sim/dynamics.hpp>
 
+#include <draw.hpp>
+
 #include <random>
 
 namespace steepwalk::sim::testing {
@@ -13,10 +15,13 @@ struct RandomSource {
   std::mt19937_64 rng;
   explicit RandomSource(std::uint64_t seed) : rng(seed) {}
   double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-  Vec3 vec3(double scale) { return Vec3(uniform(-scale, scale), uniform(-scale, scale), uniform(-scale, scale)); }
+  Vec3 vec3(double scale) {
+    std::uniform_real_distribution<double> u(-scale, scale);
+    return steepwalk::test::draw_vec3(u, rng);
+  }
   Eigen::Quaterniond quaternion() {
     std::normal_distribution<double> n(0.0, 1.0);
-    Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+    Eigen::Quaterniond q = steepwalk::test::draw_quaternion(n, rng);
     q.normalize();
     return q;
   }
