@@ -480,6 +480,7 @@ Verdict verify_farkas(const qp::ProblemView& p, const VectorXd& y, const VectorX
   }
   LD res = 0, res_err = 0, row_norm = 0;
   for (Index k = 0; k < m; ++k) {
+    if (!present(p.lo(k)) && !present(p.hi(k))) continue;  // a free row bounds nothing: not the scale
     LD s = 0;
     for (Index j = 0; j < n; ++j) s += static_cast<LD>(p.C(k, j)) * p.C(k, j);
     row_norm = std::max(row_norm, std::sqrt(s));
@@ -564,7 +565,8 @@ Verdict verify_ray(const qp::ProblemView& p, const VectorXd& d, double tol, doub
       s_abs += std::abs(static_cast<LD>(p.C(k, j)) * d(j));
       sq += static_cast<LD>(p.C(k, j)) * p.C(k, j);
     }
-    row_norm = std::max(row_norm, std::sqrt(sq));
+    // Only rows that constrain set the scale: a free row bounds nothing (qp/certificate.cpp, the same rule).
+    if (present(p.lo(k)) || present(p.hi(k))) row_norm = std::max(row_norm, std::sqrt(sq));
     visit(s, gam * s_abs, p.lo(k), p.hi(k));
   }
   for (Index j = 0; j < n; ++j) visit(d(j), 0, p.xlo(j), p.xhi(j));

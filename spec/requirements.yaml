@@ -2086,3 +2086,17 @@ requirements:
     verification: >-
       test — qp_solver_fastpath case dense_c_takes_dense_loops (FastPath::blocked() is false on each problem)
     tests: [qp_solver_fastpath]
+  - id: SW-QP-122
+    statement: >-
+      The unboundedness and infeasibility certificates scale the constraint residuals (the ray's recession cone
+      violation, the Farkas residual |Cᵀy + z|) by the largest norm of a row that constrains (a finite lo or hi); a
+      free row bounds nothing and does not enter the scale, so one huge free row cannot make the other rows'
+      violations look negligible. The fuzz checker's independent verifiers use the same rule.
+    source: >-
+      issue 2 §3 (every status carries a certificate that verifies); the fuzz_qp input free_row_1e11_false_ray (a
+      free row 1e11·x6: the cold solve answered "unbounded" with a ray that violates the equality rows by O(1), the
+      warm solve "solved")
+    verification: >-
+      test — qp_certificate_unit case free_rows_do_not_scale_the_certificates (the ray and the Farkas residual of a
+      problem with a 1e11 free row are 0.5, not 1e-11); fuzz_qp_regression replays the input (solved, cold and warm)
+    tests: [qp_certificate_unit, fuzz_qp_regression]

@@ -60,10 +60,14 @@ double row_dot(const Eigen::Ref<const Eigen::MatrixXd>& a, Index i,
   return s;
 }
 
-// Largest Euclidean row norm of C (the scale of one constraint normal).
-double max_row_norm(const Eigen::Ref<const Eigen::MatrixXd>& c) noexcept {
+// Largest Euclidean norm of a row of C that constrains (a finite lo or hi): the scale of one constraint normal. A
+// free row bounds nothing; counting it would let one huge free row make every other row's residual look negligible
+// (a fuzz input: a free row with an entry 1e11 passed a ray that violates the equality rows by O(1)).
+double max_constrained_row_norm(const Eigen::Ref<const Eigen::MatrixXd>& c, const Eigen::Ref<const Eigen::VectorXd>& lo,
+                                const Eigen::Ref<const Eigen::VectorXd>& hi, double infinity) noexcept {
   double best = 0.0;
   for (Index i = 0; i < c.rows(); ++i) {
+    if (!(std::abs(lo(i)) < infinity) && !(std::abs(hi(i)) < infinity)) continue;
     double s = 0.0;
     for (Index j = 0; j < c.cols(); ++j) s += c(i, j) * c(i, j);
     best = std::max(best, std::sqrt(s));
@@ -193,7 +197,7 @@ FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::Vec
   for (Index j = 0; j < n; ++j) visit(p.xlo(j), p.xhi(j), z(j));
 
   FarkasCheck r;
-  r.residual = finite_or_inf(res / (yz_norm * (1.0 + max_row_norm(p.C))));
+  r.residual = finite_or_inf(res / (yz_norm * (1.0 + max_constrained_row_norm(p.C, p.lo, p.hi, infinity))));
   r.gap = std::isnan(sum) ? kInf : sum / (yz_norm * (1.0 + bound_norm));
   r.wrong_sign = finite_or_inf(wrong / yz_norm);
   r.valid = r.residual <= tol && r.wrong_sign <= tol && r.gap < -tol;
@@ -234,7 +238,7 @@ RayCheck check_unbounded_ray(const ProblemView& p, const Eigen::Ref<const Eigen:
   RayCheck r;
   r.curvature = finite_or_inf(hd / (d_norm * (1.0 + h_norm)));
   r.descent = std::isnan(gd) ? kInf : gd / (d_norm * (1.0 + g_norm));
-  r.recession = finite_or_inf(rec / (d_norm * (1.0 + max_row_norm(p.C))));
+  r.recession = finite_or_inf(rec / (d_norm * (1.0 + max_constrained_row_norm(p.C, p.lo, p.hi, infinity))));
   r.valid = r.curvature <= tol && r.recession <= tol && r.descent < -tol;
   return r;
 }

@@ -151,3 +151,30 @@ BOOST_AUTO_TEST_CASE(ray_check) {
   BOOST_TEST(rc.recession > 0.1);
   BOOST_TEST(!qp::check_unbounded_ray(p, VectorXd::Zero(2)).valid);
 }
+
+// A free row (no finite bound) constrains nothing and must not set the scale of the others: min −x1 with the
+// equality x1 = 0 and a free row 1e11·x0. The ray d = (0, 1) leaves the equality by 1 (relative 1/(1 + 1) = 0.5);
+// scaled by the free row's norm it would look like 1e-11 and pass. The same for a Farkas certificate: y = (1, 0),
+// z = (0, −1) on the infeasible pair x1 = 0, x1 ≥ 1 misses C'y + z = 0 by 1 (the fuzz_qp input
+// fuzz/corpus/fuzz_qp/free_row_1e11_false_ray: a solver answered "unbounded" with such a ray).
+BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_certificates) {
+  const MatrixXd H = MatrixXd::Zero(2, 2);
+  const VectorXd g = (VectorXd(2) << 0.0, -1.0).finished();
+  const MatrixXd C = (MatrixXd(2, 2) << 0.0, 1.0, 1e11, 0.0).finished();
+  const VectorXd lo = (VectorXd(2) << 0.0, -kInf).finished(), hi = (VectorXd(2) << 0.0, kInf).finished();
+  const VectorXd xlo = VectorXd::Constant(2, -kInf), xhi = VectorXd::Constant(2, kInf);
+  const qp::ProblemView p{H, g, C, lo, hi, xlo, xhi};
+  const qp::RayCheck rc = qp::check_unbounded_ray(p, (VectorXd(2) << 0.0, 1.0).finished());
+  BOOST_TEST(!rc.valid);
+  BOOST_TEST(rc.recession == 0.5);
+  // The free row does not hide a Farkas residual either: x1 ≥ 1 (bound) against the row x1 = 0.
+  const VectorXd xlo1 = (VectorXd(2) << -kInf, 1.0).finished();
+  const qp::ProblemView q{H, g, C, lo, hi, xlo1, xhi};
+  const qp::FarkasCheck ok =
+      qp::check_farkas(q, (VectorXd(2) << 1.0, 0.0).finished(), (VectorXd(2) << 0.0, -1.0).finished());
+  BOOST_TEST(ok.valid);  // y·hi − z·xlo = 0 − 1 < 0 and C'y + z = 0 exactly
+  const qp::FarkasCheck off =
+      qp::check_farkas(q, (VectorXd(2) << 1.0, 0.0).finished(), (VectorXd(2) << 0.0, 0.0).finished());
+  BOOST_TEST(!off.valid);
+  BOOST_TEST(off.residual == 0.5);  // |C'y + z| = 1 over ‖y, z‖ (1 + the equality row's norm 1)
+}
