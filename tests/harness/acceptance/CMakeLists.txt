@@ -22,6 +22,7 @@ steepwalk_add_test(harness_acceptance_build_only
   REQS SW-HARN-001
   LABELS acceptance
   TIMEOUT 60)
+target_include_directories(harness_acceptance_build_only PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # draw.hpp
 set(scenarios flat2 groove60-limits-on baseline-high-gain-pd baseline-flat-normals baseline-gravity-comp)
 foreach(s IN LISTS scenarios)
   add_test(NAME harness_accept_${s} COMMAND harness_acceptance_build_only WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

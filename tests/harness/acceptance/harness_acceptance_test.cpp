@@ -10,6 +10,8 @@
 
 #include <steepwalk/harness/run.hpp>
 
+#include <draw.hpp>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -83,10 +85,8 @@ BOOST_AUTO_TEST_CASE(groove_50_seeded_truth_perturbations) {
   harness::RunOptions o = groove();
   o.seed = seed;
   o.truth.mass_scale = 1.0 + 0.05 * u(rng);
-  // y drawn before x: the order g++ evaluated Vec3(u(rng), u(rng), 0) in (unspecified; tests/support/draw.hpp).
-  const double com_y = 0.01 * u(rng);
-  const double com_x = 0.01 * u(rng);
-  o.truth.com_offset_B = harness::Vec3(com_x, com_y, 0.0);
+  const Eigen::Vector2d com_xy = steepwalk::test::draw_vec2(u, rng, 0.01, 0.01);
+  o.truth.com_offset_B = harness::Vec3(com_xy.x(), com_xy.y(), 0.0);
   o.mu_sim = 1.0 + 0.2 * u(rng);
   o.truth.torque_lag_s = 0.006 + 0.004 * u(rng);
   o.truth.sensor_delay_s = 1e-3 * static_cast<double>(std::uniform_int_distribution<int>(0, 2)(rng));
