@@ -421,7 +421,7 @@ Verdict verify_kkt(const qp::ProblemView& p, const VectorXd& x, const VectorXd& 
     }
     cx[static_cast<std::size_t>(k)] = s;
     cx_err[static_cast<std::size_t>(k)] = gam * s_abs;
-    cx_n = std::max(cx_n, std::abs(s));
+    if (present(p.lo(k)) || present(p.hi(k))) cx_n = std::max(cx_n, std::abs(s));  // free rows: not the scale
   }
   LD viol = 0, viol_err = 0, wrong = 0, comp = 0, comp_err = 0;
   const auto visit = [&](LD val, LD err, double lo, double hi, double mult) {
@@ -478,21 +478,19 @@ Verdict verify_farkas(const qp::ProblemView& p, const VectorXd& y, const VectorX
     v.fail("Farkas multipliers are all zero (%g, %g)", 0, 0);
     return v;
   }
-  LD res = 0, res_err = 0, row_norm = 0;
-  for (Index k = 0; k < m; ++k) {
-    if (!present(p.lo(k)) && !present(p.hi(k))) continue;  // a free row bounds nothing: not the scale
-    LD s = 0;
-    for (Index j = 0; j < n; ++j) s += static_cast<LD>(p.C(k, j)) * p.C(k, j);
-    row_norm = std::max(row_norm, std::sqrt(s));
-  }
+  // Column by column against ‖(y,z)‖∞ + (|Cᵀ||y| + |z|)_j (qp/certificate.cpp, check_farkas), with the rounding of
+  // the sum allowed on top.
+  LD res = 0;
+  bool res_ok = true;
   for (Index j = 0; j < n; ++j) {
     LD s = z(j), s_abs = std::abs(static_cast<LD>(z(j)));
     for (Index k = 0; k < m; ++k) {
       s += static_cast<LD>(p.C(k, j)) * y(k);
       s_abs += std::abs(static_cast<LD>(p.C(k, j)) * y(k));
     }
-    res = std::max(res, std::abs(s));
-    res_err = std::max(res_err, gam * s_abs);
+    const LD den = norm + s_abs;
+    res = std::max(res, std::abs(s) / den);
+    if (!(std::abs(s) / den <= tol * (1 + 1e-6L) + gam * s_abs / den)) res_ok = false;
   }
   LD sum = 0, sum_abs = 0, wrong = 0, bound_norm = 0;
   const auto visit = [&](double lo, double hi, double mult) {
@@ -514,12 +512,9 @@ Verdict verify_farkas(const qp::ProblemView& p, const VectorXd& y, const VectorX
   };
   for (Index k = 0; k < m; ++k) visit(p.lo(k), p.hi(k), y(k));
   for (Index j = 0; j < n; ++j) visit(p.xlo(j), p.xhi(j), z(j));
-  const LD res_den = norm * (1 + row_norm);
   const LD gap_den = norm * (1 + bound_norm);
   const LD gap_err = gamma_of(n + m + 2) * sum_abs / gap_den;
-  if (!(res / res_den <= tol * (1 + 1e-6L) + res_err / res_den)) {
-    v.fail("Farkas residual |C'y + z| %.3g > tolerance + rounding %.3g", res / res_den, tol + res_err / res_den);
-  }
+  if (!res_ok) v.fail("Farkas residual |C'y + z| %.3g (per column) > tolerance %.3g + rounding", res, tol);
   if (!(wrong / norm <= tol * (1 + 1e-6L)))
     v.fail("Farkas multiplier on an absent bound %.3g > %.3g", wrong / norm, tol);
   if (!(sum / gap_den < -tol + gap_err))
@@ -538,44 +533,46 @@ Verdict verify_ray(const qp::ProblemView& p, const VectorXd& d, double tol, doub
     v.fail("unbounded ray is zero (%g, %g)", 0, 0);
     return v;
   }
-  LD hd = 0, hd_err = 0, h_n = 0, gd = 0, gd_abs = 0, g_n = 0;
+  // Row by row (qp/certificate.cpp, check_unbounded_ray): |(Hd)_i| against ‖d‖∞ + (|H||d|)_i, and each recession
+  // violation against ‖d‖∞ + (|C||d|)_k, with the rounding of each sum allowed on top.
+  LD curv = 0, rec = 0, gd = 0, gd_abs = 0, g_n = 0;
+  bool curv_ok = true, rec_ok = true;
+  const LD slack = 1 + 1e-6L;
   for (Index i = 0; i < n; ++i) {
-    LD s = 0, s_abs = 0, row = 0;
+    LD s = 0, s_abs = 0;
     for (Index j = 0; j < n; ++j) {
       s += static_cast<LD>(p.H(i, j)) * d(j);
       s_abs += std::abs(static_cast<LD>(p.H(i, j)) * d(j));
-      row += std::abs(static_cast<LD>(p.H(i, j)));
     }
-    hd = std::max(hd, std::abs(s));
-    hd_err = std::max(hd_err, gam * s_abs);
-    h_n = std::max(h_n, row);
+    const LD den = d_n + s_abs;
+    curv = std::max(curv, std::abs(s) / den);
+    if (!(std::abs(s) / den <= tol * slack + gam * s_abs / den)) curv_ok = false;
     gd += static_cast<LD>(p.g(i)) * d(i);
     gd_abs += std::abs(static_cast<LD>(p.g(i)) * d(i));
     g_n = std::max(g_n, std::abs(static_cast<LD>(p.g(i))));
   }
-  LD rec = 0, rec_err = 0, row_norm = 0;
-  const auto visit = [&](LD val, LD err, double lo, double hi) {
-    if (present(hi) && val > rec) rec = val, rec_err = err;
-    if (present(lo) && -val > rec) rec = -val, rec_err = err;
+  const LD gam_c = gamma_of(n + m + 2);
+  const auto visit = [&](LD val, LD val_abs, double lo, double hi) {
+    LD viol = 0;
+    if (present(hi)) viol = std::max(viol, val);
+    if (present(lo)) viol = std::max(viol, -val);
+    const LD den = d_n + val_abs;
+    rec = std::max(rec, viol / den);
+    if (!(viol / den <= tol * slack + gam_c * val_abs / den)) rec_ok = false;
   };
   for (Index k = 0; k < m; ++k) {
-    LD s = 0, s_abs = 0, sq = 0;
+    LD s = 0, s_abs = 0;
     for (Index j = 0; j < n; ++j) {
       s += static_cast<LD>(p.C(k, j)) * d(j);
       s_abs += std::abs(static_cast<LD>(p.C(k, j)) * d(j));
-      sq += static_cast<LD>(p.C(k, j)) * p.C(k, j);
     }
-    // Only rows that constrain set the scale: a free row bounds nothing (qp/certificate.cpp, the same rule).
-    if (present(p.lo(k)) || present(p.hi(k))) row_norm = std::max(row_norm, std::sqrt(sq));
-    visit(s, gam * s_abs, p.lo(k), p.hi(k));
+    visit(s, s_abs, p.lo(k), p.hi(k));
   }
-  for (Index j = 0; j < n; ++j) visit(d(j), 0, p.xlo(j), p.xhi(j));
-  const LD c_den = d_n * (1 + h_n), g_den = d_n * (1 + g_n), r_den = d_n * (1 + row_norm);
-  if (!(hd / c_den <= tol * (1 + 1e-6L) + hd_err / c_den))
-    v.fail("ray curvature |Hd| %.3g > %.3g", hd / c_den, tol + hd_err / c_den);
+  for (Index j = 0; j < n; ++j) visit(d(j), std::abs(static_cast<LD>(d(j))), p.xlo(j), p.xhi(j));
+  const LD g_den = d_n * (1 + g_n);
+  if (!curv_ok) v.fail("ray curvature |Hd| %.3g (per row) > %.3g + rounding", curv, tol);
   if (!(gd / g_den < -tol + gam * gd_abs / g_den)) v.fail("ray descent g'd %.3g not below %.3g", gd / g_den, -tol);
-  if (!(rec / r_den <= tol * (1 + 1e-6L) + rec_err / r_den))
-    v.fail("ray leaves the recession cone by %.3g > %.3g", rec / r_den, tol);
+  if (!rec_ok) v.fail("ray leaves the recession cone by %.3g (per row) > %.3g + rounding", rec, tol);
   return v;
 }
 
@@ -634,7 +631,10 @@ Outcome solve_and_check(SolverT& solver, const qp::ProblemView& p, const Facts& 
   }
   SW_FUZZ_CHECK(std::isfinite(r.objective), "%s: objective %g not finite", label, r.objective);
   if (!f.size_invalid && o.x.size() == p.n()) {
-    const double cx = p.m() > 0 ? (p.C * o.x).lpNorm<Eigen::Infinity>() : 0.0;
+    double cx = 0.0;  // rows that constrain only, as the certificate (qp/certificate.cpp)
+    for (Index k = 0; k < p.m(); ++k)
+      if (std::abs(p.lo(k)) < s.infinity || std::abs(p.hi(k)) < s.infinity)
+        cx = std::max(cx, std::abs(p.C.row(k).dot(o.x)));
     o.primal_scale = 1.0 + std::max(cx, o.x.lpNorm<Eigen::Infinity>());
   }
   const auto active = solver.active_set();

@@ -2088,15 +2088,46 @@ requirements:
     tests: [qp_solver_fastpath]
   - id: SW-QP-122
     statement: >-
-      The unboundedness and infeasibility certificates scale the constraint residuals (the ray's recession cone
-      violation, the Farkas residual |Cᵀy + z|) by the largest norm of a row that constrains (a finite lo or hi); a
-      free row bounds nothing and does not enter the scale, so one huge free row cannot make the other rows'
-      violations look negligible. The fuzz checker's independent verifiers use the same rule.
+      The unboundedness and infeasibility certificates judge each row against the terms that form it, not against
+      one normwise scale: the ray's curvature |(H d)_i| against ‖d‖∞ + (|H||d|)_i, its recession-cone violation in
+      row k against ‖d‖∞ + (|C||d|)_k, and the Farkas residual |(Cᵀy + z)_j| against ‖(y,z)‖∞ + (|Cᵀ||y| + |z|)_j.
+      A direction that passes is an exact ray of a problem whose H and C differ from the given ones by about tol
+      relative to each entry (Oettli–Prager), so one huge entry (of a free or a constraining row, or of H) cannot
+      make the other rows' residuals look negligible. The fuzz checker's independent verifiers use the same rule.
     source: >-
-      issue 2 §3 (every status carries a certificate that verifies); the fuzz_qp input free_row_1e11_false_ray (a
-      free row 1e11·x6: the cold solve answered "unbounded" with a ray that violates the equality rows by O(1), the
-      warm solve "solved")
+      issue 2 §3 (every status carries a certificate that verifies); the fuzz_qp inputs free_row_1e11_false_ray (a
+      free row 1e11·x6: the cold solve answered "unbounded" with a ray that violates the equality rows by O(1)) and
+      near_singular_ray_vs_solved (H_11 = 1e19 and a constraining row with an entry 1e11: a prox step that moved
+      boxed variables by 0.19 and curved by |H d| = 2e8 passed as the ray of a bounded problem, against a warm
+      "solved")
     verification: >-
-      test — qp_certificate_unit case free_rows_do_not_scale_the_certificates (the ray and the Farkas residual of a
-      problem with a 1e11 free row are 0.5, not 1e-11); fuzz_qp_regression replays the input (solved, cold and warm)
+      test — qp_certificate_unit cases free_rows_do_not_scale_the_certificates and
+      one_huge_entry_does_not_excuse_the_other_rows (hand-computed residuals 0.5 where a normwise scale gives 1e-11
+      or 1e-19; a genuine ray next to a 1e19 entry still passes); fuzz_qp_regression replays both inputs (their
+      cold, warm and cross-checked answers agree)
     tests: [qp_certificate_unit, fuzz_qp_regression]
+  - id: SW-QP-123
+    statement: >-
+      The KKT certificate's primal scale 1 + max(‖Cx‖∞, ‖x‖∞) takes Cx over the rows with a finite bound only, in
+      kkt_residuals() and in the fast path's residuals alike (they stay bit-identical): a free row constrains
+      nothing, and its |C_k x| must not loosen the feasibility tolerance of the rows that do.
+    source: >-
+      issue 2 §3; the fuzz_qp input free_row_1e11_false_ray, whose warm solve was certified "solved" (kkt 8e-12)
+      while violating two rows by 0.47 and 0.18 and a bound by 0.54, because its free row had C_6 x = −6.7e10
+    verification: >-
+      test — qp_certificate_unit case free_rows_do_not_scale_the_primal_residual (the violation of the example with a
+      1e11 free row added is 2e-3/(1 + 1.002), as without it); fuzz_qp_regression replays the input, which now ends
+      in max-iterations, honestly (kkt 0.26), instead of a false "solved"
+    tests: [qp_certificate_unit, fuzz_qp_regression]
+  - id: SW-QP-124
+    statement: >-
+      `steepwalk qp solve` prints, for an answer whose status is unbounded, the ray as "direction" (n numbers,
+      %.17g, scaled to ‖d‖∞ = 1), so that the certificate can be checked from the output alone; other statuses
+      print no direction.
+    source: >-
+      issue 2 §3 (every status carries a certificate that verifies); reading the fuzz input
+      near_singular_ray_vs_solved needed the ray, which the tool did not print
+    verification: >-
+      test — cli_qp_ray solves two unbounded problems and a bounded neighbour with the dense and the fixed-size
+      solvers and checks each printed ray in Python (H d = 0, g'd < 0, inside the recession cone)
+    tests: [cli_qp_ray]

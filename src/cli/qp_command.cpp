@@ -44,7 +44,8 @@ const std::string_view kQpUsage =
     "        warm_started, solve_ns, n, m; obj_err = |f - f(xstar)|/(1 + |f(xstar)|) and\n"
     "        x_err = |x - xstar|_inf/(1 + |xstar|_inf) when the file gives xstar, fstar_err = |f - fstar|/(1 + "
     "|fstar|)\n"
-    "        when it gives fstar; seq and step when given; message unless solved; x (the answer, %.17g).\n"
+    "        when it gives fstar; seq and step when given; message unless solved; x (the answer, %.17g);\n"
+    "        direction (the ray, %.17g) when unbounded.\n"
     "        Non-finite numbers print as null.\n"
     "        A summary goes to stderr.\n"
     "bench   parses once, then solves the whole file R times in file order (default R = 100) and prints one JSON\n"
@@ -161,6 +162,13 @@ class SolverBank {
     return dense_->x();
   }
 
+  /// Unbounded ray of the last solve when its status is unbounded (n entries; qp::check_unbounded_ray).
+  [[nodiscard]] Eigen::VectorXd direction() const {
+    if (last_ == 1) return grf3_->direction();
+    if (last_ == 2) return grf4_->direction();
+    return dense_->direction();
+  }
+
   [[nodiscard]] const std::string& description() const noexcept { return description_; }
 
  private:
@@ -175,6 +183,20 @@ class SolverBank {
 };
 
 // Minimal JSON object writer for one output line.
+// A vector as a JSON array of %.17g numbers (null for a non-finite entry: JSON has no inf/NaN).
+std::string json_array(const Eigen::VectorXd& v) {
+  std::string out = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    char buf[40];
+    const int len =
+        std::isfinite(v(i)) ? std::snprintf(buf, sizeof buf, "%.17g", v(i)) : std::snprintf(buf, sizeof buf, "null");
+    if (i > 0) out += ',';
+    out.append(buf, static_cast<std::size_t>(len));
+  }
+  out += ']';
+  return out;
+}
+
 class JsonLine {
  public:
   JsonLine() { text_ = "{"; }
@@ -328,16 +350,11 @@ int run_solve(Args args) {
     if (p.seq >= 0) j.integer("seq", p.seq).integer("step", p.step);
     if (r.status != qp::Status::kSolved) j.str("message", std::string_view(r.message.data()));
     // The answer itself, so that a checker can recompute every figure above from the file independently.
-    std::string xs = "[";
-    for (Eigen::Index i = 0; x_ok && i < x.size(); ++i) {
-      char buf[40];
-      const int len =
-          std::isfinite(x(i)) ? std::snprintf(buf, sizeof buf, "%.17g", x(i)) : std::snprintf(buf, sizeof buf, "null");
-      if (i > 0) xs += ',';
-      xs.append(buf, static_cast<std::size_t>(len));
+    j.raw("x", x_ok ? json_array(x) : std::string("[]"));
+    if (r.status == qp::Status::kUnbounded) {
+      const Eigen::VectorXd d = bank.direction();
+      j.raw("direction", d.size() == p.n() ? json_array(d) : std::string("[]"));
     }
-    xs += ']';
-    j.raw("x", xs);
     const std::string line = j.finish();
     std::fwrite(line.data(), 1, line.size(), stdout);
     std::fputc('\n', stdout);

@@ -53,28 +53,6 @@ bool data_ok(const ProblemView& p) noexcept {
          no_nan(p.xlo) && no_nan(p.xhi);
 }
 
-double row_dot(const Eigen::Ref<const Eigen::MatrixXd>& a, Index i,
-               const Eigen::Ref<const Eigen::VectorXd>& v) noexcept {
-  double s = 0.0;
-  for (Index j = 0; j < v.size(); ++j) s += a(i, j) * v(j);
-  return s;
-}
-
-// Largest Euclidean norm of a row of C that constrains (a finite lo or hi): the scale of one constraint normal. A
-// free row bounds nothing; counting it would let one huge free row make every other row's residual look negligible
-// (a fuzz input: a free row with an entry 1e11 passed a ray that violates the equality rows by O(1)).
-double max_constrained_row_norm(const Eigen::Ref<const Eigen::MatrixXd>& c, const Eigen::Ref<const Eigen::VectorXd>& lo,
-                                const Eigen::Ref<const Eigen::VectorXd>& hi, double infinity) noexcept {
-  double best = 0.0;
-  for (Index i = 0; i < c.rows(); ++i) {
-    if (!(std::abs(lo(i)) < infinity) && !(std::abs(hi(i)) < infinity)) continue;
-    double s = 0.0;
-    for (Index j = 0; j < c.cols(); ++j) s += c(i, j) * c(i, j);
-    best = std::max(best, std::sqrt(s));
-  }
-  return best;
-}
-
 double finite_or_inf(double v) noexcept { return std::isnan(v) ? kInf : v; }
 
 // (A v)_i for every row i, handed to sink(i, value). Rows go in blocks of kBlock so that the inner loop runs down
@@ -144,7 +122,9 @@ KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::V
   if (m > 0) {
     for_each_product(p.C, x, [&](Index k, double cx) {
       finite = finite && std::isfinite(cx);
-      cx_norm = std::max(cx_norm, std::abs(cx));
+      // Rows that constrain only: a free row's |C_k x| (1e11·x in a fuzz input) would loosen every other row's
+      // feasibility tolerance (that input was "solved" with rows violated by 0.47).
+      if (std::abs(p.lo(k)) < infinity || std::abs(p.hi(k)) < infinity) cx_norm = std::max(cx_norm, std::abs(cx));
       terms.visit(cx, p.lo(k), p.hi(k), y(k));
     });
   }
@@ -167,11 +147,16 @@ FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::Vec
   for (Index j = 0; j < n; ++j) yz_norm = std::max(yz_norm, std::abs(z(j)));
   if (!(yz_norm > 0.0)) return bad;  // the zero vector certifies nothing
 
+  // (Cᵀy + z)_j against ‖(y,z)‖∞ + (|Cᵀ||y| + |z|)_j, column by column (the ray's per-row rule, check_unbounded_ray):
+  // a huge entry of C in one column must not excuse the residual of the others.
   double res = 0.0;
   for (Index j = 0; j < n; ++j) {
-    double s = z(j);
-    for (Index k = 0; k < m; ++k) s += p.C(k, j) * y(k);
-    res = std::max(res, std::abs(s));
+    double s = z(j), s_abs = std::abs(z(j));
+    for (Index k = 0; k < m; ++k) {
+      s += p.C(k, j) * y(k);
+      s_abs += std::abs(p.C(k, j) * y(k));
+    }
+    res = std::max(res, std::abs(s) / (yz_norm + s_abs));
   }
 
   // Σ y⁺hi − y⁻lo: with y < 0 the term −y⁻·lo equals y·lo.
@@ -197,7 +182,7 @@ FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::Vec
   for (Index j = 0; j < n; ++j) visit(p.xlo(j), p.xhi(j), z(j));
 
   FarkasCheck r;
-  r.residual = finite_or_inf(res / (yz_norm * (1.0 + max_constrained_row_norm(p.C, p.lo, p.hi, infinity))));
+  r.residual = finite_or_inf(res);
   r.gap = std::isnan(sum) ? kInf : sum / (yz_norm * (1.0 + bound_norm));
   r.wrong_sign = finite_or_inf(wrong / yz_norm);
   r.valid = r.residual <= tol && r.wrong_sign <= tol && r.gap < -tol;
@@ -216,29 +201,45 @@ RayCheck check_unbounded_ray(const ProblemView& p, const Eigen::Ref<const Eigen:
   for (Index j = 0; j < n; ++j) d_norm = std::max(d_norm, std::abs(d(j)));
   if (!(d_norm > 0.0)) return bad;
 
-  double hd = 0.0, h_norm = 0.0, gd = 0.0, g_norm = 0.0;
+  // Row by row, each residual is measured against the terms that form it (|H||d|)_i, plus ‖d‖∞: the ray is then an
+  // exact null direction of some H + E with |E_ij| ≲ tol (|H_ij| + 1/n) (Oettli–Prager). A normwise scale
+  // ‖H‖∞ ‖d‖∞ would not do: one huge entry (a fuzz input: H_11 = 1e19) made every other row's |H d| look negligible,
+  // and a prox step that was no ray at all (|H d| = 2e8, boxed variables moving) was certified.
+  double curv = 0.0, gd = 0.0, g_norm = 0.0;
   for (Index i = 0; i < n; ++i) {
-    double row_sum = 0.0;
-    for (Index j = 0; j < n; ++j) row_sum += std::abs(p.H(i, j));
-    h_norm = std::max(h_norm, row_sum);
-    hd = std::max(hd, std::abs(row_dot(p.H, i, d)));
+    double s = 0.0, s_abs = 0.0;
+    for (Index j = 0; j < n; ++j) {
+      s += p.H(i, j) * d(j);
+      s_abs += std::abs(p.H(i, j) * d(j));
+    }
+    curv = std::max(curv, std::abs(s) / (d_norm + s_abs));
     gd += p.g(i) * d(i);
     g_norm = std::max(g_norm, std::abs(p.g(i)));
   }
 
-  // Recession cone: C_i d ≤ 0 where hi_i is finite, ≥ 0 where lo_i is finite.
+  // Recession cone: C_k d ≤ 0 where hi_k is finite, ≥ 0 where lo_k is finite; each violation against
+  // ‖d‖∞ + (|C||d|)_k, the same per-row rule (one row with entries 1e11 must not excuse the others).
   double rec = 0.0;
-  const auto visit = [&](double v, double lo, double hi) {
-    if (present(hi)) rec = std::max(rec, v);
-    if (present(lo)) rec = std::max(rec, -v);
+  const auto visit = [&](double v, double v_abs, double lo, double hi) {
+    double viol = 0.0;
+    if (present(hi)) viol = std::max(viol, v);
+    if (present(lo)) viol = std::max(viol, -v);
+    rec = std::max(rec, viol / (d_norm + v_abs));
   };
-  for (Index k = 0; k < m; ++k) visit(row_dot(p.C, k, d), p.lo(k), p.hi(k));
-  for (Index j = 0; j < n; ++j) visit(d(j), p.xlo(j), p.xhi(j));
+  for (Index k = 0; k < m; ++k) {
+    double s = 0.0, s_abs = 0.0;
+    for (Index j = 0; j < n; ++j) {
+      s += p.C(k, j) * d(j);
+      s_abs += std::abs(p.C(k, j) * d(j));
+    }
+    visit(s, s_abs, p.lo(k), p.hi(k));
+  }
+  for (Index j = 0; j < n; ++j) visit(d(j), std::abs(d(j)), p.xlo(j), p.xhi(j));
 
   RayCheck r;
-  r.curvature = finite_or_inf(hd / (d_norm * (1.0 + h_norm)));
+  r.curvature = finite_or_inf(curv);
   r.descent = std::isnan(gd) ? kInf : gd / (d_norm * (1.0 + g_norm));
-  r.recession = finite_or_inf(rec / (d_norm * (1.0 + max_constrained_row_norm(p.C, p.lo, p.hi, infinity))));
+  r.recession = finite_or_inf(rec);
   r.valid = r.curvature <= tol && r.recession <= tol && r.descent < -tol;
   return r;
 }

@@ -143,7 +143,9 @@ KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const do
                                      std::max(cty.cwiseAbs().maxCoeff(), z_norm));
   const double x_norm = xv.cwiseAbs().maxCoeff();
   const double yz_norm = std::max(z_norm, yv.cwiseAbs().maxCoeff());
-  const double cx_norm = cx.cwiseAbs().maxCoeff();
+  double cx_norm = 0.0;  // rows that constrain only (check_kkt in certificate.cpp: a free row is not the scale)
+  for (int k = 0; k < M; ++k)
+    if (std::abs(r.lo[k]) < infinity || std::abs(r.hi[k]) < infinity) cx_norm = std::max(cx_norm, std::abs(cx[k]));
   BoundTerms terms{infinity};
   for (int k = 0; k < M; ++k) terms.visit(cx[k], r.lo[k], r.hi[k], y[k]);
   for (int j = 0; j < N; ++j) terms.visit(x[j], r.xlo[j], r.xhi[j], z[j]);

@@ -44,7 +44,8 @@ struct BoundTerms {
 };
 
 /// The four scaled residuals of certificate.hpp from the raw terms: stat = ‖Hx + g + Cᵀy + z‖∞, stat_scale =
-/// max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖), primal_scale = 1 + max(‖Cx‖, ‖x‖), yz_norm = ‖(y, z)‖∞. NaN becomes +inf.
+/// max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖), primal_scale = 1 + max(‖Cx‖, ‖x‖) (Cx over the rows with a finite bound),
+/// yz_norm = ‖(y, z)‖∞. NaN becomes +inf.
 [[nodiscard]] inline KktResiduals scaled_residuals(double stat, double stat_scale, const BoundTerms& b,
                                                    double primal_scale, double yz_norm) noexcept {
   const auto finite_or_inf = [](double v) { return std::isnan(v) ? std::numeric_limits<double>::infinity() : v; };

@@ -34,6 +34,12 @@ add_test(NAME cli_usage
                  --work-dir ${CMAKE_CURRENT_BINARY_DIR}/cli_usage --good-file ${qp_shared}/maros-meszaros/HS21.qp)
 steepwalk_test_properties(cli_usage REQS SW-QP-055 LABELS cli TIMEOUT 120)
 
+# An unbounded answer prints its ray ("direction"), checked independently as a certificate.
+add_test(NAME cli_qp_ray
+         COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_qp_ray.py --steepwalk ${steepwalk_exe}
+                 --work-dir ${CMAKE_CURRENT_BINARY_DIR}/cli_qp_ray)
+steepwalk_test_properties(cli_qp_ray REQS SW-QP-124 LABELS cli TIMEOUT 60)
+
 add_test(NAME cli_bench
          COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.py --steepwalk ${steepwalk_exe}
                  --file ${qp_shared}/grf-groove-dev.qp)

@@ -16,7 +16,7 @@ endfunction()
 steepwalk_add_fuzz_replay(fuzz_qp_regression fuzz_qp
   LIBS steepwalk::qp
   REQS SW-FUZZ-001 SW-FUZZ-002 SW-FUZZ-003 SW-FUZZ-004 SW-FUZZ-005 SW-FUZZ-006 SW-FUZZ-007 SW-FUZZ-008 SW-FUZZ-009
-       SW-QP-100 SW-QP-102 SW-QP-103 SW-QP-122)
+       SW-QP-100 SW-QP-102 SW-QP-103 SW-QP-122 SW-QP-123)
 
 if(TARGET steepwalk AND EXISTS ${fuzz_dir}/fuzz_abi.cpp)
   steepwalk_add_fuzz_replay(fuzz_abi_regression fuzz_abi

@@ -42,7 +42,7 @@ steepwalk_add_test(qp_solver_no_alloc
 steepwalk_add_test(qp_certificate_unit
   SOURCES test_certificate_unit.cpp
   LIBS steepwalk::qp steepwalk_testing
-  REQS SW-QP-002 SW-QP-003 SW-QP-006 SW-QP-012 SW-QP-122
+  REQS SW-QP-002 SW-QP-003 SW-QP-006 SW-QP-012 SW-QP-122 SW-QP-123
   LABELS qp unit
   TIMEOUT 60)
 

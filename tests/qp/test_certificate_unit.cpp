@@ -153,8 +153,8 @@ BOOST_AUTO_TEST_CASE(ray_check) {
 }
 
 // A free row (no finite bound) constrains nothing and must not set the scale of the others: min −x1 with the
-// equality x1 = 0 and a free row 1e11·x0. The ray d = (0, 1) leaves the equality by 1 (relative 1/(1 + 1) = 0.5);
-// scaled by the free row's norm it would look like 1e-11 and pass. The same for a Farkas certificate: y = (1, 0),
+// equality x1 = 0 and a free row 1e11·x0. The ray d = (0, 1) leaves the equality by 1 (relative 1/(‖d‖ + |C_0||d|) =
+// 0.5); scaled by the free row's norm it would look like 1e-11 and pass. The same for a Farkas certificate: y = (1, 0),
 // z = (0, −1) on the infeasible pair x1 = 0, x1 ≥ 1 misses C'y + z = 0 by 1 (the fuzz_qp input
 // fuzz/corpus/fuzz_qp/free_row_1e11_false_ray: a solver answered "unbounded" with such a ray).
 BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_certificates) {
@@ -176,5 +176,68 @@ BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_certificates) {
   const qp::FarkasCheck off =
       qp::check_farkas(q, (VectorXd(2) << 1.0, 0.0).finished(), (VectorXd(2) << 0.0, 0.0).finished());
   BOOST_TEST(!off.valid);
-  BOOST_TEST(off.residual == 0.5);  // |C'y + z| = 1 over ‖y, z‖ (1 + the equality row's norm 1)
+  BOOST_TEST(off.residual == 0.5);  // |(C'y + z)_1| = 1 over ‖(y, z)‖ + (|C'||y| + |z|)_1 = 1 + 1
+}
+
+// The KKT primal scale 1 + max(‖Cx‖, ‖x‖) takes Cx over the rows with a finite bound only. The example with a free
+// row 1e11·x0 added: x = optimum + 1e-3 violates x0 + x1 ≤ 1 by 2e-3, relative 2e-3/(1 + 1.002) as without the
+// free row; counting its C_1 x = 5e10 would have made that 4e-14 (the fuzz_qp input free_row_1e11_false_ray was
+// "solved" with rows violated by 0.47).
+BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_primal_residual) {
+  Example e;
+  e.C = (MatrixXd(2, 2) << 1.0, 1.0, 1e11, 0.0).finished();
+  e.lo = VectorXd::Constant(2, -kInf);
+  e.hi = (VectorXd(2) << 1.0, kInf).finished();
+  e.y = (VectorXd(2) << 1.5, 0.0).finished();
+  BOOST_TEST(qp::kkt_residuals(e.view(), e.x, e.y, e.z).max() == 0.0);
+  const VectorXd x = e.x + VectorXd::Constant(2, 1e-3);
+  const qp::KktResiduals k = qp::kkt_residuals(e.view(), x, e.y, e.z);
+  BOOST_TEST(std::abs(k.primal - 2e-3 / (1.0 + 1.002)) < 1e-15);
+  // Once that row has a finite bound (hi_1 = 1e12) it constrains, and its C_1 x sets the scale again.
+  e.hi(1) = 1e12;
+  const qp::KktResiduals k2 = qp::kkt_residuals(e.view(), x, e.y, e.z);
+  BOOST_TEST(k2.primal < 1e-12);
+}
+
+// One huge entry of H or C must not excuse the other rows (a fuzz_qp input: H_11 = 1e19 and a constrained row with
+// an entry 1e11 let a prox step that moved boxed variables pass as a ray of a bounded problem,
+// fuzz/corpus/fuzz_qp/near_singular_ray_vs_solved). Each row is judged against its own terms ‖d‖∞ + (|H||d|)_i.
+BOOST_AUTO_TEST_CASE(one_huge_entry_does_not_excuse_the_other_rows) {
+  const VectorXd g = (VectorXd(2) << -1.0, 0.0).finished();
+  const MatrixXd C0 = MatrixXd::Zero(0, 2);
+  const VectorXd none = VectorXd::Zero(0), free2 = VectorXd::Constant(2, kInf);
+  // min ½x0² − x0 + ½·1e19·x1² is strictly convex: d = (1, 0) curves in row 0 by 1, relative 1/(1 + 1). A
+  // normwise scale ‖H‖∞ = 1e19 would have called that 1e-19 and certified the ray.
+  const MatrixXd Hpd = (MatrixXd(2, 2) << 1.0, 0.0, 0.0, 1e19).finished();
+  const qp::ProblemView pd{Hpd, g, C0, none, none, -free2, free2};
+  qp::RayCheck rc = qp::check_unbounded_ray(pd, (VectorXd(2) << 1.0, 0.0).finished());
+  BOOST_TEST(!rc.valid);
+  BOOST_TEST(rc.curvature == 0.5);
+  // With H = diag(0, 1e19) the same d is a ray, and so is d = (1, 1e-30), whose row 1 has |H d| = 1e-11: the
+  // ‖d‖∞ term keeps a negligible component along the huge entry from failing the check.
+  const MatrixXd Hsd = (MatrixXd(2, 2) << 0.0, 0.0, 0.0, 1e19).finished();
+  const qp::ProblemView sd{Hsd, g, C0, none, none, -free2, free2};
+  rc = qp::check_unbounded_ray(sd, (VectorXd(2) << 1.0, 0.0).finished());
+  BOOST_TEST(rc.valid);
+  BOOST_TEST(rc.curvature == 0.0);
+  rc = qp::check_unbounded_ray(sd, (VectorXd(2) << 1.0, 1e-30).finished());
+  BOOST_TEST(rc.valid);
+  BOOST_TEST(std::abs(rc.curvature - 1e-11) < 1e-20);
+  // Recession: rows x0 ≤ 0 and 1e11·x1 ≤ 0 (both constrain). d = (1, 0) leaves the first by 1, relative 1/(1 + 1).
+  const MatrixXd H0 = MatrixXd::Zero(2, 2);
+  const MatrixXd C = (MatrixXd(2, 2) << 1.0, 0.0, 0.0, 1e11).finished();
+  const VectorXd lo = VectorXd::Constant(2, -kInf), hi = VectorXd::Zero(2);
+  const qp::ProblemView lp{H0, g, C, lo, hi, -free2, free2};
+  rc = qp::check_unbounded_ray(lp, (VectorXd(2) << 1.0, 0.0).finished());
+  BOOST_TEST(!rc.valid);
+  BOOST_TEST(rc.recession == 0.5);
+  // Farkas: the feasible rows x0 ≤ −1, 1e11·x1 ≤ 0 (x0 = −2 satisfies them). y = (1, 0), z = 0 has a negative bound
+  // sum (−1) but misses C'y + z = 0 in column 0 by 1, relative 1/(1 + 1); scaled by the row norm 1e11 it would
+  // have certified this feasible problem infeasible.
+  const VectorXd hi1 = (VectorXd(2) << -1.0, 0.0).finished();
+  const qp::ProblemView fe{H0, g, C, lo, hi1, -free2, free2};
+  const qp::FarkasCheck fc = qp::check_farkas(fe, (VectorXd(2) << 1.0, 0.0).finished(), VectorXd::Zero(2));
+  BOOST_TEST(!fc.valid);
+  BOOST_TEST(fc.residual == 0.5);
+  BOOST_TEST(fc.gap < 0.0);
 }

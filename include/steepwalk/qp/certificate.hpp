@@ -18,6 +18,8 @@ namespace steepwalk::qp {
 ///                     bound, same for z) / (1 + ‖(y, z)‖)
 ///   complementarity = max_i (y_i⁺ |hi_i − C_i x| + y_i⁻ |C_i x − lo_i|, same for z) / ((1 + ‖(y,z)‖)(1 + max(‖Cx‖,
 ///   ‖x‖)))
+/// In the primal scale, Cx is taken over the rows with a finite bound only: a free row constrains nothing, and its
+/// |C_k x| (1e11·x in a fuzz input) would loosen every other row's feasibility tolerance.
 /// A product with an infinite bound counts as 0 when its multiplier is 0 and as +inf otherwise (caught by dual_sign).
 struct KktResiduals {
   double stationarity = 0.0;
@@ -39,8 +41,8 @@ struct KktResiduals {
 /// where a multiplier that would multiply an absent bound must be zero. For any feasible x, yᵀCx + zᵀx = 0 would be
 /// bounded above by that negative sum: a contradiction, so no feasible x exists.
 struct FarkasCheck {
-  double residual = 0.0;    ///< ‖Cᵀy + z‖∞ / (‖(y,z)‖∞ · (1 + max row norm of C)), dimensionless
-  double gap = 0.0;         ///< the bound sum divided by ‖(y,z)‖∞ (1 + max |finite bound|); must be < 0
+  double residual = 0.0;  ///< max over columns j of |(Cᵀy + z)_j| / (‖(y,z)‖∞ + (|Cᵀ||y| + |z|)_j), dimensionless
+  double gap = 0.0;       ///< the bound sum divided by ‖(y,z)‖∞ (1 + max |finite bound|); must be < 0
   double wrong_sign = 0.0;  ///< largest multiplier (relative to ‖(y,z)‖∞) that multiplies an absent bound
   bool valid = false;       ///< residual ≤ tol, wrong_sign ≤ tol and gap < −tol
 };
@@ -50,10 +52,13 @@ struct FarkasCheck {
 
 /// Check of an unboundedness certificate: a direction d (n entries) with H d = 0, gᵀd < 0 and d in the recession
 /// cone of the constraints (C_i d ≤ 0 when hi_i is finite, ≥ 0 when lo_i is finite; same for the bounds).
+/// Curvature and recession are measured row by row against the terms of that row, so that one huge entry of H or
+/// C cannot excuse the other rows.
 struct RayCheck {
-  double curvature = 0.0;  ///< ‖H d‖∞ / (‖d‖∞ (1 + ‖H‖∞))
+  double curvature = 0.0;  ///< max over rows i of |(H d)_i| / (‖d‖∞ + (|H| |d|)_i)
   double descent = 0.0;    ///< gᵀd / (‖d‖∞ (1 + ‖g‖∞)); must be < 0
-  double recession = 0.0;  ///< largest violation of the recession cone / (‖d‖∞ (1 + max row norm of C))
+  double recession = 0.0;  ///< max over bounded rows k of the violation of the recession cone / (‖d‖∞ + (|C| |d|)_k),
+                           ///< the same for the variable bounds with (|d|)_j
   bool valid = false;
 };
 [[nodiscard]] RayCheck check_unbounded_ray(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& d,
