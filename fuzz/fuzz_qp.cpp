@@ -410,59 +410,54 @@ Verdict verify_kkt(const qp::ProblemView& p, const VectorXd& x, const VectorXd& 
   LD x_n = 0, yz_n = z_n;
   for (Index j = 0; j < n; ++j) x_n = std::max(x_n, std::abs(static_cast<LD>(x(j))));
   for (Index k = 0; k < m; ++k) yz_n = std::max(yz_n, std::abs(static_cast<LD>(y(k))));
-  // Row values, their rounding error, and the bounds of each row then each variable.
-  LD cx_n = 0;
-  std::array<LD, kMaxM> cx{}, cx_err{};
+  // Each row against its own primal scale 1 + max(‖x‖∞, (|C||x|)_k), each bound against 1 + ‖x‖∞
+  // (qp/certificate.hpp); every item is checked with its own rounding allowance.
+  const LD slack = 1 + 1e-6L;  // the solver's own scale factors carry a few ulps as well
+  LD viol_worst = 0, comp_worst = 0, wrong = 0;
+  bool viol_ok = true, comp_ok = true;
+  const auto visit = [&](LD val, LD err, LD scale, double lo, double hi, double mult) {
+    const LD bound_err = static_cast<LD>(kEps) * (present(lo) ? std::abs(lo) : 0.0) +
+                         static_cast<LD>(kEps) * (present(hi) ? std::abs(hi) : 0.0);
+    const LD e = (err + bound_err) / scale;
+    LD viol = 0;
+    if (present(lo)) viol = std::max(viol, lo - val);
+    if (present(hi)) viol = std::max(viol, val - hi);
+    viol_worst = std::max(viol_worst, viol / scale);
+    if (!(viol / scale <= tol * slack + e)) viol_ok = false;
+    LD c = 0, c_err = 0;
+    if (mult > 0) {
+      if (present(hi)) {
+        c = mult * std::abs(hi - val), c_err = mult * e;
+      } else {
+        wrong = std::max(wrong, static_cast<LD>(mult));
+      }
+    } else if (mult < 0) {
+      if (present(lo)) {
+        c = -mult * std::abs(val - lo), c_err = -mult * e;
+      } else {
+        wrong = std::max(wrong, static_cast<LD>(-mult));
+      }
+    }
+    const LD c_rel = c / ((1 + yz_n) * scale);
+    comp_worst = std::max(comp_worst, c_rel);
+    if (!(c_rel <= tol * slack + c_err / (1 + yz_n))) comp_ok = false;
+  };
   for (Index k = 0; k < m; ++k) {
     LD s = 0, s_abs = 0;
     for (Index j = 0; j < n; ++j) {
       s += static_cast<LD>(p.C(k, j)) * x(j);
       s_abs += std::abs(static_cast<LD>(p.C(k, j)) * x(j));
     }
-    cx[static_cast<std::size_t>(k)] = s;
-    cx_err[static_cast<std::size_t>(k)] = gam * s_abs;
-    if (present(p.lo(k)) || present(p.hi(k))) cx_n = std::max(cx_n, std::abs(s));  // free rows: not the scale
+    visit(s, gam * s_abs, 1 + std::max(x_n, s_abs), p.lo(k), p.hi(k), y(k));
   }
-  LD viol = 0, viol_err = 0, wrong = 0, comp = 0, comp_err = 0;
-  const auto visit = [&](LD val, LD err, double lo, double hi, double mult) {
-    const LD bound_err = static_cast<LD>(kEps) * (present(lo) ? std::abs(lo) : 0.0) +
-                         static_cast<LD>(kEps) * (present(hi) ? std::abs(hi) : 0.0);
-    if (present(lo) && lo - val > viol) viol = lo - val, viol_err = err + bound_err;
-    if (present(hi) && val - hi > viol) viol = val - hi, viol_err = err + bound_err;
-    if (mult > 0) {
-      if (present(hi)) {
-        const LD c = mult * std::abs(hi - val);
-        if (c > comp) comp = c, comp_err = mult * (err + bound_err);
-      } else {
-        wrong = std::max(wrong, static_cast<LD>(mult));
-      }
-    } else if (mult < 0) {
-      if (present(lo)) {
-        const LD c = -mult * std::abs(val - lo);
-        if (c > comp) comp = c, comp_err = -mult * (err + bound_err);
-      } else {
-        wrong = std::max(wrong, static_cast<LD>(-mult));
-      }
-    }
-  };
-  for (Index k = 0; k < m; ++k) {
-    visit(cx[static_cast<std::size_t>(k)], cx_err[static_cast<std::size_t>(k)], p.lo(k), p.hi(k), y(k));
-  }
-  for (Index j = 0; j < n; ++j) visit(x(j), 0, p.xlo(j), p.xhi(j), z(j));
-  const LD primal_scale = 1 + std::max(cx_n, x_n);
-  const LD slack = 1 + 1e-6L;  // the solver's own scale factors carry a few ulps as well
+  for (Index j = 0; j < n; ++j) visit(x(j), 0, 1 + x_n, p.xlo(j), p.xhi(j), z(j));
   const LD stat_den = 1 + std::max({hx_n, g_n, cty_n, z_n});
   if (!(stat / stat_den <= tol * slack + stat_err / stat_den)) {
     v.fail("stationarity %.3g > tolerance + rounding %.3g", stat / stat_den, tol + stat_err / stat_den);
   }
-  if (!(viol / primal_scale <= tol * slack + viol_err / primal_scale)) {
-    v.fail("primal infeasibility %.3g > tolerance + rounding %.3g", viol / primal_scale, tol + viol_err / primal_scale);
-  }
+  if (!viol_ok) v.fail("primal infeasibility %.3g (per row) > tolerance %.3g + rounding", viol_worst, tol);
   if (!(wrong / (1 + yz_n) <= tol * slack)) v.fail("dual sign %.3g > tolerance %.3g", wrong / (1 + yz_n), tol);
-  const LD comp_den = (1 + yz_n) * primal_scale;
-  if (!(comp / comp_den <= tol * slack + comp_err / comp_den)) {
-    v.fail("complementarity %.3g > tolerance + rounding %.3g", comp / comp_den, tol + comp_err / comp_den);
-  }
+  if (!comp_ok) v.fail("complementarity %.3g (per row) > tolerance %.3g + rounding", comp_worst, tol);
   return v;
 }
 
@@ -492,10 +487,8 @@ Verdict verify_farkas(const qp::ProblemView& p, const VectorXd& y, const VectorX
     res = std::max(res, std::abs(s) / den);
     if (!(std::abs(s) / den <= tol * (1 + 1e-6L) + gam * s_abs / den)) res_ok = false;
   }
-  LD sum = 0, sum_abs = 0, wrong = 0, bound_norm = 0;
+  LD sum = 0, sum_abs = 0, wrong = 0;
   const auto visit = [&](double lo, double hi, double mult) {
-    if (present(lo)) bound_norm = std::max(bound_norm, std::abs(static_cast<LD>(lo)));
-    if (present(hi)) bound_norm = std::max(bound_norm, std::abs(static_cast<LD>(hi)));
     if (mult > 0) {
       if (present(hi)) {
         sum += static_cast<LD>(mult) * hi, sum_abs += std::abs(static_cast<LD>(mult) * hi);
@@ -512,7 +505,7 @@ Verdict verify_farkas(const qp::ProblemView& p, const VectorXd& y, const VectorX
   };
   for (Index k = 0; k < m; ++k) visit(p.lo(k), p.hi(k), y(k));
   for (Index j = 0; j < n; ++j) visit(p.xlo(j), p.xhi(j), z(j));
-  const LD gap_den = norm * (1 + bound_norm);
+  const LD gap_den = norm + sum_abs;  // the terms of the sum (qp/certificate.cpp, check_farkas)
   const LD gap_err = gamma_of(n + m + 2) * sum_abs / gap_den;
   if (!res_ok) v.fail("Farkas residual |C'y + z| %.3g (per column) > tolerance %.3g + rounding", res, tol);
   if (!(wrong / norm <= tol * (1 + 1e-6L)))
@@ -583,7 +576,7 @@ struct Outcome {
   VectorXd x, y, z;
   double objective = 0.0;
   bool warm_started = false;
-  double primal_scale = 1.0;  // 1 + max(‖Cx‖∞, ‖x‖∞): the certificate's primal scale at x
+  double primal_scale = 1.0;  // 1 + max(‖x‖∞, max_k (|C||x|)_k): the largest primal scale of the certificate at x
 };
 
 const char* name_of(qp::Status s) { return qp::status_name(s); }
@@ -631,11 +624,9 @@ Outcome solve_and_check(SolverT& solver, const qp::ProblemView& p, const Facts& 
   }
   SW_FUZZ_CHECK(std::isfinite(r.objective), "%s: objective %g not finite", label, r.objective);
   if (!f.size_invalid && o.x.size() == p.n()) {
-    double cx = 0.0;  // rows that constrain only, as the certificate (qp/certificate.cpp)
-    for (Index k = 0; k < p.m(); ++k)
-      if (std::abs(p.lo(k)) < s.infinity || std::abs(p.hi(k)) < s.infinity)
-        cx = std::max(cx, std::abs(p.C.row(k).dot(o.x)));
-    o.primal_scale = 1.0 + std::max(cx, o.x.lpNorm<Eigen::Infinity>());
+    // The largest of the certificate's per-row primal scales 1 + max(‖x‖∞, (|C||x|)_k) (qp/certificate.hpp).
+    const double cx_abs = p.m() > 0 ? (p.C.cwiseAbs() * o.x.cwiseAbs()).maxCoeff() : 0.0;
+    o.primal_scale = 1.0 + std::max(cx_abs, o.x.lpNorm<Eigen::Infinity>());
   }
   const auto active = solver.active_set();
   SW_FUZZ_CHECK(active.size() <= static_cast<std::size_t>(solver.max_n()), "%s: %zu active > max_n", label,
@@ -684,8 +675,8 @@ Outcome solve_and_check(SolverT& solver, const qp::ProblemView& p, const Facts& 
 
 // Two answers to the same problem: statuses that cannot both be right are an error, and for well-conditioned
 // strictly convex problems two certified answers must be the same point (the optimum is unique; an ε-KKT point lies
-// within about √(ε·cond)·P of it, where P = 1 + max(‖Cx‖, ‖x‖) is the certificate's primal scale: a row with huge
-// entries makes P ≫ 1 + ‖x‖, and the certificate then admits violations of the other rows of ε·P, absolute).
+// within about √(ε·cond)·P of it, where P = 1 + max(‖x‖, max_k (|C||x|)_k) is the largest of the certificate's
+// per-row primal scales: a row with huge entries makes P ≫ 1 + ‖x‖, and that row's own violation may be ε·P).
 void check_consistent(const Outcome& a, const Outcome& b, const Facts& f, double tol, const char* label) {
   using qp::Status;
   const auto deterministic = [](Status s) { return s == Status::kInvalidInput || s == Status::kNonConvex; };

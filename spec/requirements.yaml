@@ -2090,7 +2090,8 @@ requirements:
     statement: >-
       The unboundedness and infeasibility certificates judge each row against the terms that form it, not against
       one normwise scale: the ray's curvature |(H d)_i| against ‖d‖∞ + (|H||d|)_i, its recession-cone violation in
-      row k against ‖d‖∞ + (|C||d|)_k, and the Farkas residual |(Cᵀy + z)_j| against ‖(y,z)‖∞ + (|Cᵀ||y| + |z|)_j.
+      row k against ‖d‖∞ + (|C||d|)_k, the Farkas residual |(Cᵀy + z)_j| against ‖(y,z)‖∞ + (|Cᵀ||y| + |z|)_j, and
+      the Farkas gap Σ y⁺hi − y⁻lo against ‖(y,z)‖∞ + Σ |multiplier · its bound| (not the largest bound of all rows).
       A direction that passes is an exact ray of a problem whose H and C differ from the given ones by about tol
       relative to each entry (Oettli–Prager), so one huge entry (of a free or a constraining row, or of H) cannot
       make the other rows' residuals look negligible. The fuzz checker's independent verifiers use the same rule.
@@ -2103,22 +2104,28 @@ requirements:
     verification: >-
       test — qp_certificate_unit cases free_rows_do_not_scale_the_certificates and
       one_huge_entry_does_not_excuse_the_other_rows (hand-computed residuals 0.5 where a normwise scale gives 1e-11
-      or 1e-19; a genuine ray next to a 1e19 entry still passes); fuzz_qp_regression replays both inputs (their
-      cold, warm and cross-checked answers agree)
-    tests: [qp_certificate_unit, fuzz_qp_regression]
+      or 1e-19; a genuine ray next to a 1e19 entry still passes); qp_solver_unit case
+      infeasible_pair_next_to_a_huge_row (x1 ≥ 1, x1 ≤ 0 beside a row 1e11·x0 ≤ 1e11 held at its bound: both
+      instantiations answer primal-infeasible with a valid certificate, gap −0.5 where the largest-bound scale gave
+      −1e-11); fuzz_qp_regression replays both inputs (their cold, warm and cross-checked answers agree)
+    tests: [qp_certificate_unit, qp_solver_unit, fuzz_qp_regression]
   - id: SW-QP-123
     statement: >-
-      The KKT certificate's primal scale 1 + max(‖Cx‖∞, ‖x‖∞) takes Cx over the rows with a finite bound only, in
-      kkt_residuals() and in the fast path's residuals alike (they stay bit-identical): a free row constrains
-      nothing, and its |C_k x| must not loosen the feasibility tolerance of the rows that do.
+      The KKT certificate judges each row's primal violation and complementarity against that row's own primal
+      scale P_k = 1 + max(‖x‖∞, (|C||x|)_k) (the bounds against 1 + ‖x‖∞), in kkt_residuals() and in the fast
+      path's residuals alike, instead of one scale 1 + max(‖Cx‖∞, ‖x‖∞): a free row (which constrains nothing) or
+      a row with huge entries scales only its own residual, never the tolerance of the other rows.
     source: >-
       issue 2 §3; the fuzz_qp input free_row_1e11_false_ray, whose warm solve was certified "solved" (kkt 8e-12)
-      while violating two rows by 0.47 and 0.18 and a bound by 0.54, because its free row had C_6 x = −6.7e10
+      while violating two rows by 0.47 and 0.18 and a bound by 0.54, because its free row had C_6 x = −6.7e10; and
+      the pair x1 ≥ 1, x1 ≤ 0 beside a row 1e11·x0 ≤ 1e11, certified "solved" at x = (1, 1)
     verification: >-
       test — qp_certificate_unit case free_rows_do_not_scale_the_primal_residual (the violation of the example with a
-      1e11 free row added is 2e-3/(1 + 1.002), as without it); fuzz_qp_regression replays the input, which now ends
-      in max-iterations, honestly (kkt 0.26), instead of a false "solved"
-    tests: [qp_certificate_unit, fuzz_qp_regression]
+      1e11 row added, free or constraining, is 2e-3/(1 + 1.002), as without it); qp_solver_unit case
+      infeasible_pair_next_to_a_huge_row (the point (1, 1) has primal residual 0.5); fuzz_qp_regression replays
+      free_row_1e11_false_ray, which now ends in max-iterations, honestly (kkt 0.26), instead of a false "solved";
+      the GRF conformance sets still certify every solve (qp_conformance_grf_*)
+    tests: [qp_certificate_unit, qp_solver_unit, fuzz_qp_regression, qp_conformance_grf_cold]
   - id: SW-QP-124
     statement: >-
       `steepwalk qp solve` prints, for an answer whose status is unbounded, the ray as "direction" (n numbers,

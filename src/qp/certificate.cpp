@@ -74,6 +74,28 @@ void for_each_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::R
   }
 }
 
+// (A v)_i and (|A| |v|)_i for every row i, handed to sink(i, value, abs_value); the blocking of for_each_product.
+template <class Sink>
+void for_each_product_abs(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::VectorXd>& v,
+                          Sink&& sink) noexcept {
+  constexpr Index kBlock = 8;
+  const Index rows = a.rows(), cols = a.cols();
+  for (Index i0 = 0; i0 < rows; i0 += kBlock) {
+    const Index len = std::min(kBlock, rows - i0);
+    double acc[kBlock] = {0, 0, 0, 0, 0, 0, 0, 0};
+    double acc_abs[kBlock] = {0, 0, 0, 0, 0, 0, 0, 0};
+    for (Index j = 0; j < cols; ++j) {
+      const double vj = v(j);
+      const double* col = a.data() + j * a.outerStride() + i0;
+      for (Index r = 0; r < len; ++r) {
+        acc[r] += col[r] * vj;
+        acc_abs[r] += std::abs(col[r] * vj);
+      }
+    }
+    for (Index r = 0; r < len; ++r) sink(i0 + r, acc[r], acc_abs[r]);
+  }
+}
+
 }  // namespace
 
 double KktResiduals::max() const noexcept {
@@ -116,22 +138,21 @@ KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::V
   double yz_norm = z_norm;
   for (Index k = 0; k < m; ++k) yz_norm = std::max(yz_norm, std::abs(y(k)));
 
-  // One pass over rows then bounds: (value, lo, hi, multiplier).
-  double cx_norm = 0.0;
+  // One pass over rows then bounds: (value, lo, hi, multiplier, the row's own primal scale). Each row is judged
+  // against 1 + max(‖x‖∞, (|C||x|)_k), not against the largest |C_k x| of all rows: one row with entries 1e11
+  // (a fuzz input) or a free row would otherwise loosen every other row's tolerance (an infeasible pair x1 ≥ 1,
+  // x1 ≤ 0 next to a row 1e11·x0 ≤ 1e11 was "solved" at x1 = 1).
   detail::BoundTerms terms{infinity};
   if (m > 0) {
-    for_each_product(p.C, x, [&](Index k, double cx) {
-      finite = finite && std::isfinite(cx);
-      // Rows that constrain only: a free row's |C_k x| (1e11·x in a fuzz input) would loosen every other row's
-      // feasibility tolerance (that input was "solved" with rows violated by 0.47).
-      if (std::abs(p.lo(k)) < infinity || std::abs(p.hi(k)) < infinity) cx_norm = std::max(cx_norm, std::abs(cx));
-      terms.visit(cx, p.lo(k), p.hi(k), y(k));
+    for_each_product_abs(p.C, x, [&](Index k, double cx, double cx_abs) {
+      finite = finite && std::isfinite(cx) && std::isfinite(cx_abs);  // an infinite scale would excuse anything
+      terms.visit(cx, p.lo(k), p.hi(k), y(k), detail::row_scale(x_norm, cx_abs));
     });
   }
-  for (Index j = 0; j < n; ++j) terms.visit(x(j), p.xlo(j), p.xhi(j), z(j));
+  const double bound_scale = detail::row_scale(x_norm, 0.0);
+  for (Index j = 0; j < n; ++j) terms.visit(x(j), p.xlo(j), p.xhi(j), z(j), bound_scale);
   if (!finite) return bad;
-  return detail::scaled_residuals(stat, std::max({hx_norm, g_norm, cty_norm, z_norm}), terms,
-                                  1.0 + std::max(cx_norm, x_norm), yz_norm);
+  return detail::scaled_residuals(stat, std::max({hx_norm, g_norm, cty_norm, z_norm}), terms, yz_norm);
 }
 
 FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::VectorXd>& y,
@@ -159,20 +180,22 @@ FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::Vec
     res = std::max(res, std::abs(s) / (yz_norm + s_abs));
   }
 
-  // Σ y⁺hi − y⁻lo: with y < 0 the term −y⁻·lo equals y·lo.
-  double sum = 0.0, wrong = 0.0, bound_norm = 0.0;
+  // Σ y⁺hi − y⁻lo: with y < 0 the term −y⁻·lo equals y·lo. The gap is judged against the terms of that sum,
+  // Σ |y_k b_k|, not against the largest bound of all rows: a bound 1e11 whose row has no multiplier (a fuzz-like
+  // problem: x1 ≥ 1, x1 ≤ 0 next to 1e11·x0 ≤ 1e11) made a gap of −1 look like −1e-11 and lose the certificate.
+  double sum = 0.0, sum_abs = 0.0, wrong = 0.0;
   const auto visit = [&](double lo, double hi, double mult) {
-    if (present(lo)) bound_norm = std::max(bound_norm, std::abs(lo));
-    if (present(hi)) bound_norm = std::max(bound_norm, std::abs(hi));
     if (mult > 0.0) {
       if (present(hi)) {
         sum += mult * hi;
+        sum_abs += std::abs(mult * hi);
       } else {
         wrong = std::max(wrong, mult);
       }
     } else if (mult < 0.0) {
       if (present(lo)) {
         sum += mult * lo;
+        sum_abs += std::abs(mult * lo);
       } else {
         wrong = std::max(wrong, -mult);
       }
@@ -183,7 +206,7 @@ FarkasCheck check_farkas(const ProblemView& p, const Eigen::Ref<const Eigen::Vec
 
   FarkasCheck r;
   r.residual = finite_or_inf(res);
-  r.gap = std::isnan(sum) ? kInf : sum / (yz_norm * (1.0 + bound_norm));
+  r.gap = std::isnan(sum) ? kInf : sum / (yz_norm + sum_abs);
   r.wrong_sign = finite_or_inf(wrong / yz_norm);
   r.valid = r.residual <= tol && r.wrong_sign <= tol && r.gap < -tol;
   return r;

@@ -82,10 +82,12 @@ using MapMat = Eigen::Map<const Eigen::Matrix<double, R, Cols>, Eigen::Unaligned
 /// objective). p must have exactly N variables and M rows. kInputClean: the caller has checked that no bound is
 /// NaN and every entry of C is finite (the fast path's clean_input()); the NaN check is then skipped and Cᵀy skips
 /// the rows with y_k = 0 (exact: those terms are ±0). cx_known: C x for exactly this x, when the caller has just
-/// computed it with the same summation (FastPath::most_violated() at the final x), so that it is not formed twice.
+/// computed it with the same summation (FastPath::most_violated() at the final x), so that it is not formed twice;
+/// cx_abs_known likewise (|C| |x|, the rows' primal scales), given together with cx_known.
 template <int N, int M, bool kInputClean = false>
 KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const double* y, const double* z,
-                                 double infinity, double* hx_out = nullptr, const double* cx_known = nullptr) noexcept {
+                                 double infinity, double* hx_out = nullptr, const double* cx_known = nullptr,
+                                 const double* cx_abs_known = nullptr) noexcept {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const KktResiduals bad{kInf, kInf, kInf, kInf};
   const RawProblem r(p);
@@ -143,13 +145,19 @@ KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const do
                                      std::max(cty.cwiseAbs().maxCoeff(), z_norm));
   const double x_norm = xv.cwiseAbs().maxCoeff();
   const double yz_norm = std::max(z_norm, yv.cwiseAbs().maxCoeff());
-  double cx_norm = 0.0;  // rows that constrain only (check_kkt in certificate.cpp: a free row is not the scale)
-  for (int k = 0; k < M; ++k)
-    if (std::abs(r.lo[k]) < infinity || std::abs(r.hi[k]) < infinity) cx_norm = std::max(cx_norm, std::abs(cx[k]));
+  // Each row against its own primal scale 1 + max(‖x‖∞, (|C||x|)_k) (kkt_residuals() in certificate.cpp).
+  VecM cx_abs;
+  if (cx_abs_known != nullptr) {
+    for (int k = 0; k < M; ++k) cx_abs[k] = cx_abs_known[k];
+  } else {
+    cx_abs = C.cwiseAbs().lazyProduct(xv.cwiseAbs());
+  }
+  if (!(cx_abs.maxCoeff() < kInf)) return bad;  // an infinite scale would excuse anything
   BoundTerms terms{infinity};
-  for (int k = 0; k < M; ++k) terms.visit(cx[k], r.lo[k], r.hi[k], y[k]);
-  for (int j = 0; j < N; ++j) terms.visit(x[j], r.xlo[j], r.xhi[j], z[j]);
-  return scaled_residuals(stat, stat_scale, terms, 1.0 + std::max(cx_norm, x_norm), yz_norm);
+  for (int k = 0; k < M; ++k) terms.visit(cx[k], r.lo[k], r.hi[k], y[k], row_scale(x_norm, cx_abs[k]));
+  const double bound_scale = row_scale(x_norm, 0.0);
+  for (int j = 0; j < N; ++j) terms.visit(x[j], r.xlo[j], r.xhi[j], z[j], bound_scale);
+  return scaled_residuals(stat, stat_scale, terms, yz_norm);
 }
 
 /// The fast path's answer, written only when solve() returns true.
@@ -258,7 +266,7 @@ class FastPath {
           ActiveConstraint{k_[i], eq_[i] != 0 ? Side::kEquality : (sigma_[i] > 0 ? Side::kLower : Side::kUpper)};
     }
     double hx[N];
-    out.kkt = kkt_residuals_fixed<N, M, true>(p, out.x, out.y, out.z, s.infinity, hx, cx_);
+    out.kkt = kkt_residuals_fixed<N, M, true>(p, out.x, out.y, out.z, s.infinity, hx, cx_, cx_abs_);
     // The general solver refines above this threshold; leave such cases to it.
     if (!(out.kkt.max() <= 0.01 * s.kkt_tolerance)) return reason_ = Reason::kAccuracy, false;
     reason_ = Reason::kTaken;
@@ -571,11 +579,32 @@ class FastPath {
     };
     for (int k = 0; k < M; ++k) visit(k, cx[k]);
     for (int j = 0; j < N; ++j) visit(M + j, x_[j]);
-    // At the final x (nothing violated) the certificate reuses C x.
+    // At the final x (nothing violated) the certificate reuses C x, and gets |C| |x| (its rows' primal scales)
+    // from the same loops: over the blocks only when blocked (the same sums exactly).
     if (best < 0) {
-      for (int k = 0; k < M; ++k) cx_[k] = cx[k];
+      for (int k = 0; k < M; ++k) cx_[k] = cx[k], cx_abs_[k] = 0.0;
+      if (blocked_) {
+        if constexpr (Blocks::kCount > 0) cx_abs_blocked(r, std::make_integer_sequence<int, N>{});
+      } else {
+        for (int j = 0; j < N; ++j) {
+          const double xj = x_[j];
+          for (int k = 0; k < M; ++k) cx_abs_[k] += std::abs(r.c(k, j) * xj);
+        }
+      }
     }
     return best;
+  }
+
+  template <int... J>
+  void cx_abs_blocked(const RawProblem& r, std::integer_sequence<int, J...> /*columns*/) noexcept {
+    (cx_abs_blocked_column<J>(r), ...);
+  }
+  template <int J>
+  void cx_abs_blocked_column(const RawProblem& r) noexcept {
+    constexpr int k0 = Blocks::row_begin(J);
+    const double* col = r.C + J * r.cs + k0;
+    const double xj = x_[J];
+    for (int i = 0; i < Blocks::kRows; ++i) cx_abs_[k0 + i] += std::abs(col[i] * xj);
   }
 
   // cx += C x over the blocks only, the column index a template parameter (compile-time row ranges).
@@ -624,6 +653,7 @@ class FastPath {
   std::int8_t in_w_[N + M] = {};
   double inv_norm_[M] = {};
   double cx_[M] = {};          // C x_ as of the last most_violated()
+  double cx_abs_[M] = {};      // |C| |x_| at the final x (the certificate's per-row primal scales)
   int eq_list_[N + M] = {};    // the equalities found by clean_input()
   double lo_eff_[N + M] = {};  // bounds of rows then variables, absent ones as ∓inf (clean_input())
   double hi_eff_[N + M] = {};

@@ -11,9 +11,9 @@
 
 namespace steepwalk::qp::detail {
 
-/// Accumulates, over rows (value C_k x, lo_k, hi_k, y_k) and bounds (x_j, xlo_j, xhi_j, z_j), the largest primal
-/// violation, the largest wrong-sign multiplier and the largest complementarity product (+inf when a multiplier
-/// pushes against an absent bound).
+/// Accumulates, over rows (value C_k x, lo_k, hi_k, y_k, scale) and bounds (x_j, xlo_j, xhi_j, z_j, scale), the
+/// largest primal violation and the largest complementarity product, each divided by its own row's scale, and the
+/// largest wrong-sign multiplier (+inf complementarity when a multiplier pushes against an absent bound).
 struct BoundTerms {
   double infinity;
   double viol = 0.0;
@@ -22,19 +22,19 @@ struct BoundTerms {
 
   [[nodiscard]] bool present(double b) const noexcept { return std::abs(b) < infinity; }
 
-  void visit(double v, double lo, double hi, double mult) noexcept {
-    if (present(lo)) viol = std::max(viol, lo - v);
-    if (present(hi)) viol = std::max(viol, v - hi);
+  void visit(double v, double lo, double hi, double mult, double scale) noexcept {
+    if (present(lo)) viol = std::max(viol, (lo - v) / scale);
+    if (present(hi)) viol = std::max(viol, (v - hi) / scale);
     if (mult > 0.0) {
       if (present(hi)) {
-        comp = std::max(comp, mult * std::abs(hi - v));
+        comp = std::max(comp, mult * std::abs(hi - v) / scale);
       } else {
         wrong = std::max(wrong, mult);
         comp = std::numeric_limits<double>::infinity();
       }
     } else if (mult < 0.0) {
       if (present(lo)) {
-        comp = std::max(comp, -mult * std::abs(v - lo));
+        comp = std::max(comp, -mult * std::abs(v - lo) / scale);
       } else {
         wrong = std::max(wrong, -mult);
         comp = std::numeric_limits<double>::infinity();
@@ -43,17 +43,20 @@ struct BoundTerms {
   }
 };
 
+/// The primal scale of one row (certificate.hpp): 1 + max(‖x‖∞, (|C||x|)_k); for a bound x_j, 1 + ‖x‖∞.
+[[nodiscard]] inline double row_scale(double x_norm, double cx_abs) noexcept { return 1.0 + std::max(x_norm, cx_abs); }
+
 /// The four scaled residuals of certificate.hpp from the raw terms: stat = ‖Hx + g + Cᵀy + z‖∞, stat_scale =
-/// max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖), primal_scale = 1 + max(‖Cx‖, ‖x‖) (Cx over the rows with a finite bound),
-/// yz_norm = ‖(y, z)‖∞. NaN becomes +inf.
+/// max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖), yz_norm = ‖(y, z)‖∞ (the primal terms come already divided by their row's scale).
+/// NaN becomes +inf.
 [[nodiscard]] inline KktResiduals scaled_residuals(double stat, double stat_scale, const BoundTerms& b,
-                                                   double primal_scale, double yz_norm) noexcept {
+                                                   double yz_norm) noexcept {
   const auto finite_or_inf = [](double v) { return std::isnan(v) ? std::numeric_limits<double>::infinity() : v; };
   KktResiduals r;
   r.stationarity = finite_or_inf(stat / (1.0 + stat_scale));
-  r.primal = finite_or_inf(b.viol / primal_scale);
+  r.primal = finite_or_inf(b.viol);
   r.dual_sign = finite_or_inf(b.wrong / (1.0 + yz_norm));
-  r.complementarity = finite_or_inf(b.comp / ((1.0 + yz_norm) * primal_scale));
+  r.complementarity = finite_or_inf(b.comp / (1.0 + yz_norm));
   return r;
 }
 

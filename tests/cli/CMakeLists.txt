@@ -14,7 +14,7 @@ foreach(mode cold warm)
   add_test(NAME qp_conformance_grf_${mode}
            COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_qp_solve.py --steepwalk ${steepwalk_exe}
                    ${warm_flag} --expect-problems 2500 --expect-files 1 ${qp_shared}/grf-groove-dev.qp)
-  steepwalk_test_properties(qp_conformance_grf_${mode} REQS SW-QP-053 SW-QP-054 SW-QP-058 LABELS conformance
+  steepwalk_test_properties(qp_conformance_grf_${mode} REQS SW-QP-053 SW-QP-054 SW-QP-058 SW-QP-123 LABELS conformance
                             TIMEOUT 300)
   add_test(NAME qp_conformance_maros_meszaros_${mode}
            COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_qp_solve.py --steepwalk ${steepwalk_exe}

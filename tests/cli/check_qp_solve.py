@@ -100,14 +100,18 @@ def objective(p, x):
 
 
 def primal_violation(p, x):
-    """max violation of lo <= Cx <= hi, xlo <= x <= xhi, / (1 + max(|Cx|, |x|)) (certificate.hpp's definition)."""
+    """max violation of lo_k <= C_k x <= hi_k over 1 + max(|x|, (|C||x|)_k), and of xlo <= x <= xhi over 1 + |x|
+    (certificate.hpp's definition: each row against its own scale)."""
     n, m = p["n"], p["m"]
-    cx = [math.fsum(p["C"][i * n + j] * x[j] for j in range(n)) for i in range(m)]
+    x_norm = max(abs(v) for v in x) if x else 0.0
     viol = 0.0
-    for v, lo, hi in list(zip(cx, p["lo"], p["hi"])) + list(zip(x, p["xlo"], p["xhi"])):
-        viol = max(viol, lo - v, v - hi)
-    scale = 1.0 + max([abs(v) for v in cx] + [abs(v) for v in x])
-    return max(viol, 0.0) / scale
+    for i in range(m):
+        cx = math.fsum(p["C"][i * n + j] * x[j] for j in range(n))
+        cx_abs = math.fsum(abs(p["C"][i * n + j] * x[j]) for j in range(n))
+        viol = max(viol, (p["lo"][i] - cx) / (1.0 + max(x_norm, cx_abs)), (cx - p["hi"][i]) / (1.0 + max(x_norm, cx_abs)))
+    for v, lo, hi in zip(x, p["xlo"], p["xhi"]):
+        viol = max(viol, (lo - v) / (1.0 + x_norm), (v - hi) / (1.0 + x_norm))
+    return max(viol, 0.0)
 
 
 def independent_checks(p, r, x_unique, fail, where):

@@ -4,6 +4,7 @@ steepwalk_add_test(qp_solver_unit
   SOURCES test_solver_unit.cpp
   LIBS steepwalk::qp steepwalk_testing
   REQS SW-QP-001 SW-QP-002 SW-QP-003 SW-QP-004 SW-QP-005 SW-QP-006 SW-QP-007 SW-QP-010 SW-QP-013 SW-QP-014 SW-QP-015
+       SW-QP-122 SW-QP-123
   LABELS qp unit
   TIMEOUT 120)
 

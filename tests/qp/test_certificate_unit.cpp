@@ -51,7 +51,7 @@ BOOST_AUTO_TEST_CASE(perturbed_optimum_fails) {
   qp::KktResiduals k = qp::kkt_residuals(e.view(), x, e.y, e.z);
   BOOST_TEST(k.stationarity > 1e-7);
   BOOST_TEST(k.primal == 0.0);
-  // Moving out of the feasible set: primal residual = violation / (1 + max(‖Cx‖, ‖x‖)).
+  // Moving out of the feasible set: primal residual = violation / (1 + max(‖x‖, (|C||x|)_row)).
   x = e.x + VectorXd::Constant(2, 1e-3);
   k = qp::kkt_residuals(e.view(), x, e.y, e.z);
   BOOST_TEST(std::abs(k.primal - 2e-3 / (1.0 + 1.002)) < 1e-15);
@@ -179,10 +179,10 @@ BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_certificates) {
   BOOST_TEST(off.residual == 0.5);  // |(C'y + z)_1| = 1 over ‖(y, z)‖ + (|C'||y| + |z|)_1 = 1 + 1
 }
 
-// The KKT primal scale 1 + max(‖Cx‖, ‖x‖) takes Cx over the rows with a finite bound only. The example with a free
+// The KKT primal residual judges each row against its own scale 1 + max(‖x‖, (|C||x|)_k). The example with a free
 // row 1e11·x0 added: x = optimum + 1e-3 violates x0 + x1 ≤ 1 by 2e-3, relative 2e-3/(1 + 1.002) as without the
-// free row; counting its C_1 x = 5e10 would have made that 4e-14 (the fuzz_qp input free_row_1e11_false_ray was
-// "solved" with rows violated by 0.47).
+// free row; one scale 1 + ‖Cx‖ with its C_1 x = 5e10 would have made that 4e-14 (the fuzz_qp input
+// free_row_1e11_false_ray was "solved" with rows violated by 0.47).
 BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_primal_residual) {
   Example e;
   e.C = (MatrixXd(2, 2) << 1.0, 1.0, 1e11, 0.0).finished();
@@ -193,10 +193,11 @@ BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_primal_residual) {
   const VectorXd x = e.x + VectorXd::Constant(2, 1e-3);
   const qp::KktResiduals k = qp::kkt_residuals(e.view(), x, e.y, e.z);
   BOOST_TEST(std::abs(k.primal - 2e-3 / (1.0 + 1.002)) < 1e-15);
-  // Once that row has a finite bound (hi_1 = 1e12) it constrains, and its C_1 x sets the scale again.
+  // Nor does it when it constrains (hi_1 = 1e12): each row has its own scale 1 + max(‖x‖, (|C||x|)_k), so the
+  // huge row's C_1 x = 5e10 scales only its own residual.
   e.hi(1) = 1e12;
   const qp::KktResiduals k2 = qp::kkt_residuals(e.view(), x, e.y, e.z);
-  BOOST_TEST(k2.primal < 1e-12);
+  BOOST_TEST(std::abs(k2.primal - 2e-3 / (1.0 + 1.002)) < 1e-15);
 }
 
 // One huge entry of H or C must not excuse the other rows (a fuzz_qp input: H_11 = 1e19 and a constrained row with

@@ -195,6 +195,30 @@ BOOST_AUTO_TEST_CASE(infeasible_pair) {
   BOOST_TEST(std::strstr(r.message.data(), "primal-infeasible") != nullptr);
 }
 
+// The same contradiction (x1 ≥ 1 and x1 ≤ 0, as rows) next to a row 1e11·x0 ≤ 1e11 that the optimum holds at its
+// bound, for every instantiation. A single primal scale 1 + ‖Cx‖ = 1e11 had certified x = (1, 1) as "solved"
+// (violation 1, relative 1e-11), and a Farkas gap divided by the largest bound 1e11 had lost the true certificate.
+BOOST_AUTO_TEST_CASE(infeasible_pair_next_to_a_huge_row) {
+  Data d(2, 3);
+  d.g << -10, 0;
+  d.C << 1e11, 0, 0, 1, 0, 1;
+  d.hi << 1e11, kInf, 0;
+  d.lo << -kInf, 1, -kInf;
+  const auto check = [&](auto& s, const char* which) {
+    const qp::Result& r = s.solve(d.view());
+    BOOST_TEST(r.status == qp::Status::kPrimalInfeasible, which << ": " << r.message.data());
+    const qp::FarkasCheck fc = qp::check_farkas(d.view(), s.y(), s.z());
+    BOOST_TEST(fc.valid, which << ": residual " << fc.residual << " gap " << fc.gap << " wrong " << fc.wrong_sign);
+    // The point the old scale accepted is far from feasible under the per-row scale: 1/(1 + max(1, 1)).
+    const qp::KktResiduals k = qp::kkt_residuals(d.view(), VectorXd::Ones(2), VectorXd::Zero(3), VectorXd::Zero(2));
+    BOOST_TEST(k.primal == 0.5);
+  };
+  qp::DenseSolver dense(2, 3);
+  check(dense, "Solver<Dynamic>");
+  qp::Solver<9, 15> fixed(2, 3);
+  check(fixed, "Solver<9,15>");
+}
+
 // Two equal equalities are consistent (x0 + x1 = 2 twice); 2x0 + 2x1 = 5 contradicts them.
 BOOST_AUTO_TEST_CASE(dependent_equalities) {
   Data d(2, 2);

@@ -13,13 +13,16 @@ namespace steepwalk::qp {
 ///
 /// Scaled KKT residuals, each dimensionless (∞-norms throughout; ‖Cx‖ means ‖C x‖∞):
 ///   stationarity    = ‖Hx + g + Cᵀy + z‖ / (1 + max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖))
-///   primal          = max violation of lo ≤ Cx ≤ hi and xlo ≤ x ≤ xhi / (1 + max(‖Cx‖, ‖x‖))
+///   primal          = max over rows k of the violation of lo_k ≤ C_k x ≤ hi_k / P_k, and over bounds of the
+///                     violation of xlo_j ≤ x_j ≤ xhi_j / P, with the row's own primal scale
+///                     P_k = 1 + max(‖x‖, (|C||x|)_k) and P = 1 + ‖x‖ for the bounds
 ///   dual_sign       = largest multiplier of the wrong sign (y_i > 0 with no upper bound, y_i < 0 with no lower
 ///                     bound, same for z) / (1 + ‖(y, z)‖)
-///   complementarity = max_i (y_i⁺ |hi_i − C_i x| + y_i⁻ |C_i x − lo_i|, same for z) / ((1 + ‖(y,z)‖)(1 + max(‖Cx‖,
-///   ‖x‖)))
-/// In the primal scale, Cx is taken over the rows with a finite bound only: a free row constrains nothing, and its
-/// |C_k x| (1e11·x in a fuzz input) would loosen every other row's feasibility tolerance.
+///   complementarity = max over rows k of (y_k⁺ |hi_k − C_k x| + y_k⁻ |C_k x − lo_k|) / ((1 + ‖(y,z)‖) P_k), the
+///                     same for z with P
+/// Each row has its own scale so that one row with huge entries (or a free row, which constrains nothing) cannot
+/// loosen the tolerance of the others: a fuzz input was "solved" with rows violated by 0.47 next to a free row
+/// 1e11·x6, and the pair x1 ≥ 1, x1 ≤ 0 next to a row 1e11·x0 ≤ 1e11 was "solved" at x1 = 1.
 /// A product with an infinite bound counts as 0 when its multiplier is 0 and as +inf otherwise (caught by dual_sign).
 struct KktResiduals {
   double stationarity = 0.0;
@@ -42,7 +45,7 @@ struct KktResiduals {
 /// bounded above by that negative sum: a contradiction, so no feasible x exists.
 struct FarkasCheck {
   double residual = 0.0;  ///< max over columns j of |(Cᵀy + z)_j| / (‖(y,z)‖∞ + (|Cᵀ||y| + |z|)_j), dimensionless
-  double gap = 0.0;       ///< the bound sum divided by ‖(y,z)‖∞ (1 + max |finite bound|); must be < 0
+  double gap = 0.0;       ///< the bound sum divided by ‖(y,z)‖∞ + Σ |multiplier · its bound|; must be < 0
   double wrong_sign = 0.0;  ///< largest multiplier (relative to ‖(y,z)‖∞) that multiplies an absent bound
   bool valid = false;       ///< residual ≤ tol, wrong_sign ≤ tol and gap < −tol
 };
