@@ -55,28 +55,11 @@ bool data_ok(const ProblemView& p) noexcept {
 
 double finite_or_inf(double v) noexcept { return std::isnan(v) ? kInf : v; }
 
-// (A v)_i for every row i, handed to sink(i, value). Rows go in blocks of kBlock so that the inner loop runs down
-// contiguous columns of the column-major A; no scratch vector is needed (and nothing is allocated).
-template <class Sink>
-void for_each_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::VectorXd>& v,
-                      Sink&& sink) noexcept {
-  constexpr Index kBlock = 8;
-  const Index rows = a.rows(), cols = a.cols();
-  for (Index i0 = 0; i0 < rows; i0 += kBlock) {
-    const Index len = std::min(kBlock, rows - i0);
-    double acc[kBlock] = {0, 0, 0, 0, 0, 0, 0, 0};
-    for (Index j = 0; j < cols; ++j) {
-      const double vj = v(j);
-      const double* col = a.data() + j * a.outerStride() + i0;
-      for (Index r = 0; r < len; ++r) acc[r] += col[r] * vj;
-    }
-    for (Index r = 0; r < len; ++r) sink(i0 + r, acc[r]);
-  }
-}
-
-// (A v)_i and (|A| |v|)_i for every row i, handed to sink(i, value, abs_value); the blocking of for_each_product.
-template <class Sink>
-void for_each_product_abs(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::VectorXd>& v,
+// (A v)_i for every row i (and (|A| |v|)_i when kAbs), handed to sink(i, value[, abs_value]). Rows go in blocks of
+// kBlock so that the inner loop runs down contiguous columns of the column-major A; no scratch vector is needed
+// (and nothing is allocated).
+template <bool kAbs, class Sink>
+void for_each_row_product(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::VectorXd>& v,
                           Sink&& sink) noexcept {
   constexpr Index kBlock = 8;
   const Index rows = a.rows(), cols = a.cols();
@@ -89,10 +72,16 @@ void for_each_product_abs(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eige
       const double* col = a.data() + j * a.outerStride() + i0;
       for (Index r = 0; r < len; ++r) {
         acc[r] += col[r] * vj;
-        acc_abs[r] += std::abs(col[r] * vj);
+        if constexpr (kAbs) acc_abs[r] += std::abs(col[r] * vj);
       }
     }
-    for (Index r = 0; r < len; ++r) sink(i0 + r, acc[r], acc_abs[r]);
+    for (Index r = 0; r < len; ++r) {
+      if constexpr (kAbs) {
+        sink(i0 + r, acc[r], acc_abs[r]);
+      } else {
+        sink(i0 + r, acc[r]);
+      }
+    }
   }
 }
 
@@ -123,7 +112,7 @@ KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::V
 
   // Stationarity H x + g + Cᵀy + z = 0, scaled by the largest of its terms.
   double stat = 0.0, hx_norm = 0.0, cty_norm = 0.0, g_norm = 0.0, z_norm = 0.0;
-  for_each_product(p.H, x, [&](Index i, double hx) {
+  for_each_row_product<false>(p.H, x, [&](Index i, double hx) {
     const double cty = m > 0 ? p.C.col(i).dot(y) : 0.0;
     finite = finite && std::isfinite(hx) && std::isfinite(cty) && std::isfinite(p.g(i));
     stat = std::max(stat, std::abs(hx + p.g(i) + cty + z(i)));
@@ -144,7 +133,7 @@ KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::V
   // x1 ≤ 0 next to a row 1e11·x0 ≤ 1e11 was "solved" at x1 = 1).
   detail::BoundTerms terms{infinity};
   if (m > 0) {
-    for_each_product_abs(p.C, x, [&](Index k, double cx, double cx_abs) {
+    for_each_row_product<true>(p.C, x, [&](Index k, double cx, double cx_abs) {
       finite = finite && std::isfinite(cx) && std::isfinite(cx_abs);  // an infinite scale would excuse anything
       terms.visit(cx, p.lo(k), p.hi(k), y(k), detail::row_scale(x_norm, cx_abs));
     });
