@@ -410,7 +410,7 @@ Verdict verify_kkt(const qp::ProblemView& p, const VectorXd& x, const VectorXd& 
   LD x_n = 0, yz_n = z_n;
   for (Index j = 0; j < n; ++j) x_n = std::max(x_n, std::abs(static_cast<LD>(x(j))));
   for (Index k = 0; k < m; ++k) yz_n = std::max(yz_n, std::abs(static_cast<LD>(y(k))));
-  // Each row against its own primal scale 1 + max(‖x‖∞, (|C||x|)_k), each bound against 1 + ‖x‖∞
+  // Each row against its own primal scale 1 + max(‖x‖∞, (|C||x|)_k), each bound against 1 + |x_j|
   // (qp/certificate.hpp); every item is checked with its own rounding allowance.
   const LD slack = 1 + 1e-6L;  // the solver's own scale factors carry a few ulps as well
   LD viol_worst = 0, comp_worst = 0, wrong = 0;
@@ -450,7 +450,7 @@ Verdict verify_kkt(const qp::ProblemView& p, const VectorXd& x, const VectorXd& 
     }
     visit(s, gam * s_abs, 1 + std::max(x_n, s_abs), p.lo(k), p.hi(k), y(k));
   }
-  for (Index j = 0; j < n; ++j) visit(x(j), 0, 1 + x_n, p.xlo(j), p.xhi(j), z(j));
+  for (Index j = 0; j < n; ++j) visit(x(j), 0, 1 + std::abs(static_cast<LD>(x(j))), p.xlo(j), p.xhi(j), z(j));
   const LD stat_den = 1 + std::max({hx_n, g_n, cty_n, z_n});
   if (!(stat / stat_den <= tol * slack + stat_err / stat_den)) {
     v.fail("stationarity %.3g > tolerance + rounding %.3g", stat / stat_den, tol + stat_err / stat_den);

@@ -2112,18 +2112,22 @@ requirements:
   - id: SW-QP-123
     statement: >-
       The KKT certificate judges each row's primal violation and complementarity against that row's own primal
-      scale P_k = 1 + max(‖x‖∞, (|C||x|)_k) (the bounds against 1 + ‖x‖∞), in kkt_residuals() and in the fast
+      scale P_k = 1 + max(‖x‖∞, (|C||x|)_k) (the bound of x_j against 1 + |x_j|), in kkt_residuals() and in the fast
       path's residuals alike, instead of one scale 1 + max(‖Cx‖∞, ‖x‖∞): a free row (which constrains nothing) or
       a row with huge entries scales only its own residual, never the tolerance of the other rows.
     source: >-
       issue 2 §3; the fuzz_qp input free_row_1e11_false_ray, whose warm solve was certified "solved" (kkt 8e-12)
       while violating two rows by 0.47 and 0.18 and a bound by 0.54, because its free row had C_6 x = −6.7e10; and
-      the pair x1 ≥ 1, x1 ≤ 0 beside a row 1e11·x0 ≤ 1e11, certified "solved" at x = (1, 1)
+      the pair x1 ≥ 1, x1 ≤ 0 beside a row 1e11·x0 ≤ 1e11, certified "solved" at x = (1, 1); and the fuzz_qp input
+      cancelling_1e14_components_hide_a_bound (seed 7): an infeasible problem "solved" with x₄ = −x₅ = 5e14, whose
+      ‖x‖ had excused x₂ = 0 against its bound x₂ ≥ 8e-4 (the warm solve: primal-infeasible)
     verification: >-
       test — qp_certificate_unit case free_rows_do_not_scale_the_primal_residual (the violation of the example with a
-      1e11 row added, free or constraining, is 2e-3/(1 + 1.002), as without it); qp_solver_unit case
+      1e11 row added, free or constraining, is 2e-3/(1 + 1.002), as without it) and bounds_have_their_own_scale
+      (x = (0, 1e14, −1e14) violates x0 ≥ 1 by 1, relative 1, not 1e-14); qp_solver_unit case
       infeasible_pair_next_to_a_huge_row (the point (1, 1) has primal residual 0.5); fuzz_qp_regression replays
-      free_row_1e11_false_ray, which now ends in max-iterations, honestly (kkt 0.26), instead of a false "solved";
+      free_row_1e11_false_ray, which now ends in max-iterations, honestly (kkt 0.26), instead of a false "solved",
+      and cancelling_1e14_components_hide_a_bound (no "solved" against "primal-infeasible");
       the GRF conformance sets still certify every solve (qp_conformance_grf_*)
     tests: [qp_certificate_unit, qp_solver_unit, fuzz_qp_regression, qp_conformance_grf_cold]
   - id: SW-QP-124

@@ -138,8 +138,7 @@ KktResiduals kkt_residuals(const ProblemView& p, const Eigen::Ref<const Eigen::V
       terms.visit(cx, p.lo(k), p.hi(k), y(k), detail::row_scale(x_norm, cx_abs));
     });
   }
-  const double bound_scale = detail::row_scale(x_norm, 0.0);
-  for (Index j = 0; j < n; ++j) terms.visit(x(j), p.xlo(j), p.xhi(j), z(j), bound_scale);
+  for (Index j = 0; j < n; ++j) terms.visit(x(j), p.xlo(j), p.xhi(j), z(j), detail::bound_scale(x(j)));
   if (!finite) return bad;
   return detail::scaled_residuals(stat, std::max({hx_norm, g_norm, cty_norm, z_norm}), terms, yz_norm);
 }

@@ -155,8 +155,7 @@ KktResiduals kkt_residuals_fixed(const ProblemView& p, const double* x, const do
   if (!(cx_abs.maxCoeff() < kInf)) return bad;  // an infinite scale would excuse anything
   BoundTerms terms{infinity};
   for (int k = 0; k < M; ++k) terms.visit(cx[k], r.lo[k], r.hi[k], y[k], row_scale(x_norm, cx_abs[k]));
-  const double bound_scale = row_scale(x_norm, 0.0);
-  for (int j = 0; j < N; ++j) terms.visit(x[j], r.xlo[j], r.xhi[j], z[j], bound_scale);
+  for (int j = 0; j < N; ++j) terms.visit(x[j], r.xlo[j], r.xhi[j], z[j], bound_scale(x[j]));
   return scaled_residuals(stat, stat_scale, terms, yz_norm);
 }
 

@@ -43,8 +43,13 @@ struct BoundTerms {
   }
 };
 
-/// The primal scale of one row (certificate.hpp): 1 + max(‖x‖∞, (|C||x|)_k); for a bound x_j, 1 + ‖x‖∞.
+/// The primal scale of one row (certificate.hpp): 1 + max(‖x‖∞, (|C||x|)_k).
 [[nodiscard]] inline double row_scale(double x_norm, double cx_abs) noexcept { return 1.0 + std::max(x_norm, cx_abs); }
+
+/// The primal scale of a bound xlo_j ≤ x_j ≤ xhi_j: 1 + |x_j|. A bound has no entries that a nearby problem could
+/// perturb, so ‖x‖∞ is no scale for it: huge cancelling components elsewhere (x₄ = −x₅ = 5e14 in a fuzz input) had
+/// excused x₂ = 0 against its bound x₂ ≥ 8e-4 in a certified "solved" answer of an infeasible problem.
+[[nodiscard]] inline double bound_scale(double xj) noexcept { return 1.0 + std::abs(xj); }
 
 /// The four scaled residuals of certificate.hpp from the raw terms: stat = ‖Hx + g + Cᵀy + z‖∞, stat_scale =
 /// max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖), yz_norm = ‖(y, z)‖∞ (the primal terms come already divided by their row's scale).

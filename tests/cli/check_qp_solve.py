@@ -100,7 +100,7 @@ def objective(p, x):
 
 
 def primal_violation(p, x):
-    """max violation of lo_k <= C_k x <= hi_k over 1 + max(|x|, (|C||x|)_k), and of xlo <= x <= xhi over 1 + |x|
+    """max violation of lo_k <= C_k x <= hi_k over 1 + max(|x|, (|C||x|)_k), and of xlo_j <= x_j <= xhi_j over 1 + |x_j|
     (certificate.hpp's definition: each row against its own scale)."""
     n, m = p["n"], p["m"]
     x_norm = max(abs(v) for v in x) if x else 0.0
@@ -110,7 +110,7 @@ def primal_violation(p, x):
         cx_abs = math.fsum(abs(p["C"][i * n + j] * x[j]) for j in range(n))
         viol = max(viol, (p["lo"][i] - cx) / (1.0 + max(x_norm, cx_abs)), (cx - p["hi"][i]) / (1.0 + max(x_norm, cx_abs)))
     for v, lo, hi in zip(x, p["xlo"], p["xhi"]):
-        viol = max(viol, (lo - v) / (1.0 + x_norm), (v - hi) / (1.0 + x_norm))
+        viol = max(viol, (lo - v) / (1.0 + abs(v)), (v - hi) / (1.0 + abs(v)))
     return max(viol, 0.0)
 
 

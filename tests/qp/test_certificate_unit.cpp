@@ -200,6 +200,22 @@ BOOST_AUTO_TEST_CASE(free_rows_do_not_scale_the_primal_residual) {
   BOOST_TEST(std::abs(k2.primal - 2e-3 / (1.0 + 1.002)) < 1e-15);
 }
 
+// A bound has no entries a nearby problem could perturb: its violation is judged against 1 + |x_j|, not 1 + ‖x‖.
+// x = (0, 1e14, −1e14) violates x0 ≥ 1 by 1, relative 1/(1 + 0); against ‖x‖ it would be 1e-14 (the fuzz_qp input
+// cancelling_1e14_components_hide_a_bound: components ±5e14 had excused such a bound in a "solved" answer of an
+// infeasible problem).
+BOOST_AUTO_TEST_CASE(bounds_have_their_own_scale) {
+  const MatrixXd H = MatrixXd::Identity(3, 3);
+  const VectorXd g = VectorXd::Zero(3);
+  const MatrixXd C = MatrixXd::Zero(0, 3);
+  const VectorXd none = VectorXd::Zero(0);
+  const VectorXd xlo = (VectorXd(3) << 1.0, -kInf, -kInf).finished(), xhi = VectorXd::Constant(3, kInf);
+  const qp::ProblemView p{H, g, C, none, none, xlo, xhi};
+  const VectorXd x = (VectorXd(3) << 0.0, 1e14, -1e14).finished();
+  const qp::KktResiduals k = qp::kkt_residuals(p, x, none, VectorXd::Zero(3));
+  BOOST_TEST(k.primal == 1.0);
+}
+
 // One huge entry of H or C must not excuse the other rows (a fuzz_qp input: H_11 = 1e19 and a constrained row with
 // an entry 1e11 let a prox step that moved boxed variables pass as a ray of a bounded problem,
 // fuzz/corpus/fuzz_qp/near_singular_ray_vs_solved). Each row is judged against its own terms ‖d‖∞ + (|H||d|)_i.

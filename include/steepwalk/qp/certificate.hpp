@@ -15,14 +15,15 @@ namespace steepwalk::qp {
 ///   stationarity    = ‖Hx + g + Cᵀy + z‖ / (1 + max(‖Hx‖, ‖g‖, ‖Cᵀy‖, ‖z‖))
 ///   primal          = max over rows k of the violation of lo_k ≤ C_k x ≤ hi_k / P_k, and over bounds of the
 ///                     violation of xlo_j ≤ x_j ≤ xhi_j / P, with the row's own primal scale
-///                     P_k = 1 + max(‖x‖, (|C||x|)_k) and P = 1 + ‖x‖ for the bounds
+///                     P_k = 1 + max(‖x‖, (|C||x|)_k), and P_j = 1 + |x_j| for the bound of x_j
 ///   dual_sign       = largest multiplier of the wrong sign (y_i > 0 with no upper bound, y_i < 0 with no lower
 ///                     bound, same for z) / (1 + ‖(y, z)‖)
 ///   complementarity = max over rows k of (y_k⁺ |hi_k − C_k x| + y_k⁻ |C_k x − lo_k|) / ((1 + ‖(y,z)‖) P_k), the
-///                     same for z with P
+///                     same for z with P_j
 /// Each row has its own scale so that one row with huge entries (or a free row, which constrains nothing) cannot
 /// loosen the tolerance of the others: a fuzz input was "solved" with rows violated by 0.47 next to a free row
-/// 1e11·x6, and the pair x1 ≥ 1, x1 ≤ 0 next to a row 1e11·x0 ≤ 1e11 was "solved" at x1 = 1.
+/// 1e11·x6, and the pair x1 ≥ 1, x1 ≤ 0 next to a row 1e11·x0 ≤ 1e11 was "solved" at x1 = 1; with one scale
+/// 1 + ‖x‖ for the bounds, components x₄ = −x₅ = 5e14 had excused the violated bound x₂ ≥ 8e-4.
 /// A product with an infinite bound counts as 0 when its multiplier is 0 and as +inf otherwise (caught by dual_sign).
 struct KktResiduals {
   double stationarity = 0.0;
