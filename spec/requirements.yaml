@@ -495,12 +495,30 @@ requirements:
   # Build structure (lead)
   - id: SW-BUILD-003
     statement: >-
-      Module dependencies point one way: qp and model depend on nothing of steepwalk; estimation and safety on model;
-      control on model and qp; gait on control; the C ABI composes the tick; the simulator uses model only. No core
-      module links CGAL, FCL, MuJoCo or the simulator; CGAL and FCL are linked in verification/ alone.
+      Module dependencies point one way: base (the contract idiom) depends on nothing of steepwalk and every module
+      may use it; qp and model depend on nothing else of steepwalk; estimation and safety on model; control on model
+      and qp; gait on control; the C ABI composes the tick; the simulator uses model only. No core module links CGAL,
+      FCL, MuJoCo or the simulator; CGAL and FCL are linked in verification/ alone.
     source: "issue 2 §1 (module graph); docs/architecture.md"
     verification: "test: tests/spec/check_module_graph.py over the link properties CMake configured (module_graph.txt)"
     tests: [build_module_graph]
+
+  - id: SW-BASE-001
+    statement: >-
+      Every configuration-time check of the core uses one contract idiom (steepwalk/base/contract.hpp): a failed
+      check throws std::invalid_argument "<who>: <key> = <value> is out of range; allowed: <range>" (or "<who>:
+      <key> = <value> <what>"), naming the offending key as the configuration spells it (vector elements as key[i],
+      matrix elements as key[r][c]), and every number in a message is the shortest decimal that reads back to the
+      same double (std::to_chars: 0.6, 1e-09, 1e+06, nan, inf), never a fixed precision.
+    source: >-
+      STYLE.md "Contracts that speak"; the messages of the modules came in three number formats (17 digits printed
+      0.6 as 0.59999999999999998, ostream's 6 digits, std::to_string printed 1e-9 as 0.000000)
+    verification: >-
+      test — base_contract checks the format (round trip included) and the message shapes; the configuration tests
+      of each module check their messages with the shortest form (safety_config: "(2 * joint_limit_margin_rad =
+      0.6, 3.141592653589793]", max_acc_m_s2 = 1e+05; estimation_contact: max_dt_s = 1e-04; model_parameters:
+      trunk.inertia_com[2][1])
+    tests: [base_contract, safety_config, estimation_contact, model_parameters, control_config]
 
   # Requirements of the whole-body controller core, steepwalk::control (helper "control"; issue 3 §1 and §5).
   - id: SW-CTRL-001

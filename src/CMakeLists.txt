@@ -1,6 +1,8 @@
 # One library target per module; dependencies point one way (docs/architecture.md):
+#   base (the contract idiom; every module may use it)
 #   qp (Eigen only)   model   estimation -> model   control -> model, qp   safety -> model   gait -> control
 #   the C ABI (steepwalk::steepwalk) composes the tick. sim/ and the adapter use the core, never the reverse.
+add_subdirectory(base)
 add_subdirectory(qp)
 add_subdirectory(model)
 add_subdirectory(estimation)

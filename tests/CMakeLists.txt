@@ -7,6 +7,7 @@ if(NOT STEEPWALK_PYTHON3)
 endif()
 
 add_subdirectory(support)
+add_subdirectory(base)
 add_subdirectory(qp)
 add_subdirectory(cli)
 add_subdirectory(model)

@@ -11,7 +11,7 @@ set_target_properties(steepwalk PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 target_include_directories(steepwalk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>)
-target_link_libraries(steepwalk PRIVATE steepwalk::gait steepwalk::control steepwalk::estimation steepwalk::safety
+target_link_libraries(steepwalk PRIVATE steepwalk::base steepwalk::gait steepwalk::control steepwalk::estimation steepwalk::safety
                                         steepwalk::model steepwalk::qp yaml-cpp)
 target_link_options(steepwalk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
 # Every symbol resolved at link time, except under clang's sanitizers: clang links the ASan/UBSan runtimes into

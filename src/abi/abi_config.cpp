@@ -1,11 +1,11 @@
 // The sw_create configuration file (abi_config.hpp).
 #include "abi_config.hpp"
+#include <steepwalk/base/contract.hpp>
 #include <steepwalk/control/config_file.hpp>
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <variant>
 #include <vector>
@@ -180,13 +180,7 @@ void load_model(const YAML::Node& node, ModelConfig& out) {
   }
 }
 
-void positive(const std::string& key, double v) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    std::ostringstream s;
-    s << "sw_create config: " << key << " = " << v << " is out of range; allowed: (0, inf)";
-    throw std::invalid_argument(s.str());
-  }
-}
+void positive(const std::string& key, double v) { base::require_in("sw_create config", key, v, base::kPositive); }
 
 // Re-throw a module's validation error with the section it came from.
 template <class F>
@@ -201,18 +195,13 @@ void in_section(const char* section, F&& f) {
 }  // namespace
 
 void ModelConfig::validate() const {
+  constexpr std::string_view who = "sw_create config";
   if (torque_limit_model != TorqueLimitAssumption::kUrdf && torque_limit_model != TorqueLimitAssumption::kLever &&
       torque_limit_model != TorqueLimitAssumption::kNone) {
-    throw std::invalid_argument(
-        "sw_create config: model.torque_limit_model = " + std::to_string(static_cast<int>(torque_limit_model)) +
-        " is not one of urdf, lever, none");
+    base::fail(who, "model.torque_limit_model", base::format_number(static_cast<int>(torque_limit_model)),
+               "is not one of urdf, lever, none");
   }
-  if (!std::isfinite(cylinder_force_max_N) || !(cylinder_force_max_N > 0.0) || cylinder_force_max_N > 1e6) {
-    std::ostringstream s;
-    s << "sw_create config: model.cylinder_force_max_N = " << cylinder_force_max_N
-      << " is out of range; allowed: (0, 1e6]";
-    throw std::invalid_argument(s.str());
-  }
+  base::require_in(who, "model.cylinder_force_max_N", cylinder_force_max_N, base::Range::open_closed(0.0, 1e6));
 }
 
 model::ModelParameters ModelConfig::parameters() const {

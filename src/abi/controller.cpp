@@ -23,19 +23,6 @@ bool finite(const double* v, int n) noexcept {
   return true;
 }
 
-// WholeBodyController fault bits → SW_FAULT_* bits (kFaultSlewLimited is informational and not reported).
-std::uint32_t map_controller_faults(std::uint32_t f) noexcept {
-  std::uint32_t m = 0;
-  if (f & control::kFaultQpFallback) m |= SW_FAULT_QP;
-  if (f & control::kFaultWrenchResidual) m |= SW_FAULT_WRENCH_RESIDUAL;
-  if (f & control::kFaultHalt) m |= SW_FAULT_HALT;
-  if (f & control::kFaultTorqueSaturation) m |= SW_FAULT_TORQUE_CLAMPED;
-  if (f & control::kFaultInvalidInput) m |= SW_FAULT_INVALID_INPUT;
-  if (f & control::kFaultReferenceIk) m |= SW_FAULT_REFERENCE;
-  if (f & control::kFaultNoStance) m |= SW_FAULT_NO_STANCE;
-  return m;
-}
-
 }  // namespace
 
 Controller::Controller(const AbiConfig& config)
@@ -290,7 +277,7 @@ int32_t Controller::step(const sw_sensors* s, sw_command* out) noexcept {
   counters_.qp_solves += out_.wbc_updated ? 1u : 0u;
   counters_.qp_fallbacks += out_.fallback && out_.wbc_updated ? 1u : 0u;
   control::apply_baseline(config_.variant, config_.baseline_gains, model_, in_, out_);
-  const std::uint32_t mapped = map_controller_faults(out_.faults);
+  const std::uint32_t mapped = out_.faults;  // SW_FAULT_* bits already
   prev_controller_faults_ = mapped;
   prev_saturated_ = out_.saturated;
 

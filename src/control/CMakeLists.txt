@@ -2,5 +2,5 @@
 find_package(yaml-cpp REQUIRED)
 steepwalk_add_module(control
   SOURCES config.cpp centroidal.cpp grf_optimizer.cpp whole_body_controller.cpp baselines.cpp swing_leg.cpp
-  DEPS steepwalk::model steepwalk::qp
+  DEPS steepwalk::base steepwalk::model steepwalk::qp
   PRIVATE_DEPS yaml-cpp)

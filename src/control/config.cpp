@@ -1,5 +1,7 @@
 // ControllerConfig: defaults (Table 1), validation and the YAML loader (config.hpp, docs/configuration.md).
 #include <steepwalk/control/config.hpp>
+
+#include <steepwalk/base/contract.hpp>
 #include <steepwalk/control/config_file.hpp>
 
 #include <yaml-cpp/yaml.h>
@@ -18,52 +20,24 @@
 namespace steepwalk::control {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-// Range [lo, hi] with open/closed ends, rendered as in the messages ("(0, inf)", "[0, 1]").
-struct Range {
-  double lo;
-  double hi;
-  bool lo_open;
-  bool hi_open;
-  [[nodiscard]] bool contains(double v) const {
-    if (std::isnan(v)) return false;
-    const bool above = lo_open ? v > lo : v >= lo;
-    const bool below = hi_open ? v < hi : v <= hi;
-    return above && below;
-  }
-  [[nodiscard]] std::string str() const {
-    return std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]");
-  }
-};
-constexpr Range kPositive{0.0, kInf, true, true};        // (0, inf)
-constexpr Range kNonNegative{0.0, kInf, false, true};    // [0, inf)
-constexpr Range kPositiveOrInf{0.0, kInf, true, false};  // (0, inf]
+constexpr std::string_view kWho = "ControllerConfig";
+using base::Range;
+constexpr Range kPositive = base::kPositive;
+constexpr Range kNonNegative = base::kNonNegative;
+constexpr Range kPositiveOrInf = base::kPositiveOrInf;
 
 [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& allowed) {
-  throw std::invalid_argument("ControllerConfig: " + key + " = " + value + " is out of range; allowed: " + allowed);
+  base::fail_range(kWho, key, value, allowed);
 }
 
-void check(const std::string& key, double v, const Range& r) {
-  if (!r.contains(v)) fail(key, num(v), r.str());
-}
+void check(const std::string& key, double v, const Range& r) { base::require_in(kWho, key, v, r); }
 
 template <int N>
 void check_vec(const std::string& key, const Eigen::Matrix<double, N, 1>& v, const Range& r) {
-  for (int i = 0; i < N; ++i) check(key + "[" + std::to_string(i) + "]", v[i], r);
+  for (int i = 0; i < N; ++i) check(base::indexed(key, i), v[i], r);
 }
 
-void check_int(const std::string& key, int v, int lo, int hi) {
-  if (v < lo || v > hi)
-    fail(key, std::to_string(v), "integers in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
+void check_int(const std::string& key, int v, int lo, int hi) { base::require_in(kWho, key, v, lo, hi); }
 
 // ---- YAML helpers: every error names the key ----
 
@@ -112,16 +86,16 @@ std::string as_string(const std::string& key, const YAML::Node& n) {
 template <int N>
 Eigen::Matrix<double, N, 1> as_vec(const std::string& key, const YAML::Node& n) {
   if (!n.IsSequence() || static_cast<int>(n.size()) != N)
-    type_error(key, n, "a list of " + std::to_string(N) + " numbers");
+    type_error(key, n, "a list of " + base::format_number(N) + " numbers");
   Eigen::Matrix<double, N, 1> v;
-  for (int i = 0; i < N; ++i) v[i] = as_double(key + "[" + std::to_string(i) + "]", n[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < N; ++i) v[i] = as_double(base::indexed(key, i), n[static_cast<std::size_t>(i)]);
   return v;
 }
 
 Mat3 as_mat3(const std::string& key, const YAML::Node& n) {
   if (!n.IsSequence() || n.size() != 3) type_error(key, n, "a list of 3 rows of 3 numbers");
   Mat3 M;
-  for (int r = 0; r < 3; ++r) M.row(r) = as_vec<3>(key + "[" + std::to_string(r) + "]", n[static_cast<std::size_t>(r)]);
+  for (int r = 0; r < 3; ++r) M.row(r) = as_vec<3>(base::indexed(key, r), n[static_cast<std::size_t>(r)]);
   return M;
 }
 
@@ -230,7 +204,7 @@ const std::vector<std::pair<std::string, Setter>>& setters() {
       {"gait_sequence",
        [](ControllerConfig& c, const std::string& k, const YAML::Node& n) {
          if (!n.IsSequence() || n.size() != 4) type_error(k, n, "a list of the 4 legs");
-         for (std::size_t i = 0; i < 4; ++i) c.gait_sequence[i] = as_leg(k + "[" + std::to_string(i) + "]", n[i]);
+         for (std::size_t i = 0; i < 4; ++i) c.gait_sequence[i] = as_leg(base::indexed(k, static_cast<int>(i)), n[i]);
        }},
       {"step_length_offset_m",
        [](ControllerConfig& c, const std::string& k, const YAML::Node& n) { c.step_length_offset_m = as_double(k, n); }},
@@ -297,35 +271,34 @@ void ControllerConfig::validate() const {
   check_vec<6>("wrench_weights", wrench_weights, kPositive);
   check("alpha", alpha, kPositive);
   if (static_cast<int>(regularization) < 0 || static_cast<int>(regularization) > 2)
-    fail("regularization", std::to_string(static_cast<int>(regularization)),
+    fail("regularization", base::format_number(static_cast<int>(regularization)),
          "one of force_norm, torque_min, normal_alignment");
   check_vec<3>("torque_weights", torque_weights, kPositive);
   check("normal_alignment_kt1", normal_alignment_kt1, kPositive);
   check("normal_alignment_kt2", normal_alignment_kt2, kPositive);
   if (static_cast<int>(friction_pyramid) < 0 || static_cast<int>(friction_pyramid) > 2)
-    fail("friction_pyramid", std::to_string(static_cast<int>(friction_pyramid)),
+    fail("friction_pyramid", base::format_number(static_cast<int>(friction_pyramid)),
          "one of circumscribed, inscribed, diamond");
   check("walk_tangent_weight", walk_tangent_weight, kNonNegative);
   check("f_min_N", f_min_N, kNonNegative);
   check("f_max_mass_multiple", f_max_mass_multiple, kPositive);
-  check("qp_kkt_tolerance", qp_kkt_tolerance, Range{0.0, 1e-3, true, false});
+  check("qp_kkt_tolerance", qp_kkt_tolerance, Range::open_closed(0.0, 1e-3));
   check_int("qp_max_iterations", qp_max_iterations, 0, 1000000);
-  if (com_offset_B) check_vec<3>("com_offset_B", *com_offset_B, Range{-1.0, 1.0, false, false});
+  if (com_offset_B) check_vec<3>("com_offset_B", *com_offset_B, Range::closed(-1.0, 1.0));
   if (inertia_B) {
     const Mat3& I = *inertia_B;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c)
         if (!std::isfinite(I(r, c)))
-          fail("inertia_B[" + std::to_string(r) + "][" + std::to_string(c) + "]", num(I(r, c)), "finite numbers");
+          fail(base::indexed("inertia_B", r, c), base::format_number(I(r, c)), "finite numbers");
     for (int r = 0; r < 3; ++r)
       for (int c = r + 1; c < 3; ++c)
         if (std::abs(I(r, c) - I(c, r)) > 1e-9 * (1.0 + I.cwiseAbs().maxCoeff()))
-          fail("inertia_B[" + std::to_string(r) + "][" + std::to_string(c) + "]", num(I(r, c)),
-               "a symmetric matrix (inertia_B[" + std::to_string(c) + "][" + std::to_string(r) + "] = " + num(I(c, r)) +
-                   ")");
+          fail(base::indexed("inertia_B", r, c), base::format_number(I(r, c)),
+               "a symmetric matrix (" + base::indexed("inertia_B", c, r) + " = " + base::format_number(I(c, r)) + ")");
     const Eigen::SelfAdjointEigenSolver<Mat3> eig(I, Eigen::EigenvaluesOnly);
     if (!(eig.eigenvalues()[0] > 0.0))
-      fail("inertia_B", "a matrix with smallest eigenvalue " + num(eig.eigenvalues()[0]),
+      fail("inertia_B", "a matrix with smallest eigenvalue " + base::format_number(eig.eigenvalues()[0]),
            "symmetric positive definite matrices");
   }
   check_vec<3>("kp_stance", kp_stance, kNonNegative);
@@ -333,32 +306,33 @@ void ControllerConfig::validate() const {
   check("k_swing", k_swing, kPositive);
   check("d_swing", d_swing, kNonNegative);
   if (static_cast<int>(swing_gains) < 0 || static_cast<int>(swing_gains) > 1)
-    fail("swing_gains", std::to_string(static_cast<int>(swing_gains)), "one of joint_pd, inertia_scaled");
-  check("swing_bandwidth_rad_s", swing_bandwidth_rad_s, Range{0.0, 200.0, true, false});
-  check("swing_damping_ratio", swing_damping_ratio, Range{0.1, 5.0, false, false});
+    fail("swing_gains", base::format_number(static_cast<int>(swing_gains)), "one of joint_pd, inertia_scaled");
+  check("swing_bandwidth_rad_s", swing_bandwidth_rad_s, Range::open_closed(0.0, 200.0));
+  check("swing_damping_ratio", swing_damping_ratio, Range::closed(0.1, 5.0));
   check("torque_slew_limit_Nm_per_s", torque_slew_limit_Nm_per_s, kPositiveOrInf);
-  check("stance_entry_blend_s", stance_entry_blend_s, Range{0.0, 100.0, false, false});
-  check("torque_limit_row_fraction", torque_limit_row_fraction, Range{0.0, 1.0, true, false});
+  check("stance_entry_blend_s", stance_entry_blend_s, Range::closed(0.0, 100.0));
+  check("torque_limit_row_fraction", torque_limit_row_fraction, Range::open_closed(0.0, 1.0));
   check_int("max_fallback_ticks", max_fallback_ticks, 1, 1000000);
   check("wrench_residual_threshold", wrench_residual_threshold, kPositive);
   check_int("wrench_residual_ticks", wrench_residual_ticks, 1, 1000000);
-  check("control_rate_hz", control_rate_hz, Range{1.0, 1e5, false, false});
-  check("wbc_rate_hz", wbc_rate_hz, Range{1.0, control_rate_hz, false, false});
+  check("control_rate_hz", control_rate_hz, Range::closed(1.0, 1e5));
+  check("wbc_rate_hz", wbc_rate_hz, Range::closed(1.0, control_rate_hz));
   for (std::size_t i = 0; i < gait_sequence.size(); ++i) {
     const int li = static_cast<int>(gait_sequence[i]);
-    if (li < 0 || li >= model::kNumLegs) fail("gait_sequence[" + std::to_string(i) + "]", std::to_string(li), "a leg");
+    if (li < 0 || li >= model::kNumLegs)
+      fail(base::indexed("gait_sequence", static_cast<int>(i)), base::format_number(li), "a leg");
     for (std::size_t j = 0; j < i; ++j)
       if (gait_sequence[j] == gait_sequence[i])
-        fail("gait_sequence[" + std::to_string(i) + "]", model::leg_name(gait_sequence[i]),
-             "a permutation of LF, RF, LH, RH (repeats gait_sequence[" + std::to_string(j) + "])");
+        fail(base::indexed("gait_sequence", static_cast<int>(i)), model::leg_name(gait_sequence[i]),
+             "a permutation of LF, RF, LH, RH (repeats " + base::indexed("gait_sequence", static_cast<int>(j)) + ")");
   }
-  check("step_length_offset_m", step_length_offset_m, Range{0.0, 1.0, false, false});
-  check("step_height_m", step_height_m, Range{0.0, 1.0, true, false});
-  check("stability_margin_m", stability_margin_m, Range{0.0, 1.0, false, false});
+  check("step_length_offset_m", step_length_offset_m, Range::closed(0.0, 1.0));
+  check("step_height_m", step_height_m, Range::open_closed(0.0, 1.0));
+  check("stability_margin_m", stability_margin_m, Range::closed(0.0, 1.0));
   check("t_move_com_s", t_move_com_s, kPositive);
   check("t_load_s", t_load_s, kPositive);
   check("t_swing_s", t_swing_s, kPositive);
-  check("height_m", height_m, Range{0.0, 2.0, true, false});
+  check("height_m", height_m, Range::open_closed(0.0, 2.0));
 }
 
 ControllerConfig ControllerConfig::from_yaml_string(std::string_view yaml) {

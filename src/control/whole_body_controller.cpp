@@ -251,7 +251,7 @@ void WholeBodyController::protect(const ControlInput& in, ControlOutput& out) no
       const double d = tau[j] - prev_tau_[j];
       if (std::abs(d) > dmax) {
         tau[j] = prev_tau_[j] + std::copysign(dmax, d);
-        out.faults |= kFaultSlewLimited;
+        out.slew_limited = true;
       }
     }
   }
@@ -409,8 +409,7 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
   out.halt = halt_;
   if (halt_) out.faults |= kFaultHalt;
   out.consecutive_fallbacks = consecutive_fallbacks_;
-  constexpr std::uint32_t kDegrading = kFaultQpFallback | kFaultWrenchResidual | kFaultHalt | kFaultNoStance;
-  out.status = (out.faults & kDegrading) ? TickStatus::kDegraded : TickStatus::kOk;
+  out.status = (out.faults & kDegradingFaults) ? TickStatus::kDegraded : TickStatus::kOk;
 }
 
 }  // namespace steepwalk::control

@@ -2,12 +2,11 @@
 // the header's file comment and docs/estimation.md.
 #include "steepwalk/estimation/state_estimator.hpp"
 
+#include <steepwalk/base/contract.hpp>
+
 #include <Eigen/LU>
 
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
-#include <string>
 
 namespace steepwalk::estimation {
 namespace {
@@ -18,12 +17,6 @@ using model::Leg;
 constexpr double kReferenceTick_s = 1e-3;
 // A normal farther than this from unit length is not a normal: the previous one is kept.
 constexpr double kNormalTolerance = 0.1;
-
-[[noreturn]] void reject(const char* key, double value, const std::string& range) {
-  std::ostringstream msg;
-  msg << "EstimatorConfig: " << key << " = " << value << " is out of range (" << range << ")";
-  throw std::invalid_argument(msg.str());
-}
 
 bool finite(const Vec3& v) noexcept { return v.allFinite(); }
 
@@ -53,33 +46,23 @@ bool StateEstimator::state_is_finite(const EstimatorState& st, const Filter& f) 
 }
 
 void EstimatorConfig::validate() const {
-  const auto fin = [](double v) { return std::isfinite(v); };
-  if (!fin(contact_off_N) || contact_off_N < 0.0) reject("contact_off_N", contact_off_N, ">= 0");
-  if (!fin(contact_on_N) || contact_on_N <= contact_off_N) {
-    reject("contact_on_N", contact_on_N, "> contact_off_N = " + std::to_string(contact_off_N));
+  using base::Range;
+  constexpr std::string_view who = "EstimatorConfig";
+  base::require_in(who, "contact_off_N", contact_off_N, base::kNonNegative);
+  if (!(std::isfinite(contact_on_N) && contact_on_N > contact_off_N)) {
+    base::fail_range(who, "contact_on_N", base::format_number(contact_on_N),
+                     "(contact_off_N = " + base::format_number(contact_off_N) + ", inf)");
   }
-  if (contact_debounce_ticks < 1) reject("contact_debounce_ticks", contact_debounce_ticks, ">= 1");
-  if (!fin(sigma_min_m) || sigma_min_m <= 0.0) reject("sigma_min_m", sigma_min_m, "> 0");
-  if (!fin(velocity_blend) || velocity_blend <= 0.0 || velocity_blend > 1.0) {
-    reject("velocity_blend", velocity_blend, "(0, 1]");
-  }
-  if (!fin(position_blend) || position_blend <= 0.0 || position_blend > 1.0) {
-    reject("position_blend", position_blend, "(0, 1]");
-  }
-  if (!fin(slip_filter_blend) || slip_filter_blend <= 0.0 || slip_filter_blend > 1.0) {
-    reject("slip_filter_blend", slip_filter_blend, "(0, 1]");
-  }
-  if (!fin(nominal_dt_s) || nominal_dt_s <= 0.0) reject("nominal_dt_s", nominal_dt_s, "> 0");
-  if (!fin(max_dt_s) || max_dt_s < nominal_dt_s) {
-    reject("max_dt_s", max_dt_s, ">= nominal_dt_s = " + std::to_string(nominal_dt_s));
-  }
-  if (!fin(quat_norm_tolerance) || quat_norm_tolerance <= 0.0 || quat_norm_tolerance >= 1.0) {
-    reject("quat_norm_tolerance", quat_norm_tolerance, "(0, 1)");
-  }
-  if (!fin(max_specific_force_mps2) || max_specific_force_mps2 <= 0.0) {
-    reject("max_specific_force_mps2", max_specific_force_mps2, "> 0");
-  }
-  if (!fin(max_gyro_rad_s) || max_gyro_rad_s <= 0.0) reject("max_gyro_rad_s", max_gyro_rad_s, "> 0");
+  base::require_in(who, "contact_debounce_ticks", contact_debounce_ticks, 1, 1000000);
+  base::require_in(who, "sigma_min_m", sigma_min_m, base::kPositive);
+  base::require_in(who, "velocity_blend", velocity_blend, Range::open_closed(0.0, 1.0));
+  base::require_in(who, "position_blend", position_blend, Range::open_closed(0.0, 1.0));
+  base::require_in(who, "slip_filter_blend", slip_filter_blend, Range::open_closed(0.0, 1.0));
+  base::require_in(who, "nominal_dt_s", nominal_dt_s, base::kPositive);
+  base::require_in(who, "max_dt_s", max_dt_s, Range::closed_open(nominal_dt_s, base::kInf));
+  base::require_in(who, "quat_norm_tolerance", quat_norm_tolerance, Range::open(0.0, 1.0));
+  base::require_in(who, "max_specific_force_mps2", max_specific_force_mps2, base::kPositive);
+  base::require_in(who, "max_gyro_rad_s", max_gyro_rad_s, base::kPositive);
 }
 
 StateEstimator::StateEstimator(const EstimatorConfig& cfg, const model::HyqModel& model) : cfg_(cfg), model_(model) {

@@ -3,4 +3,4 @@
 # Depends on the controller (its config, the GRF QP for the target check), never the reverse.
 steepwalk_add_module(gait
   SOURCES static_walk.cpp support_region.cpp
-  DEPS steepwalk::control)
+  DEPS steepwalk::base steepwalk::control)

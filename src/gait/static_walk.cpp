@@ -1,12 +1,13 @@
 // The static-walk state machine of Fig. 4 (static_walk.hpp; readings of the paper in docs/gait.md).
 #include <steepwalk/gait/static_walk.hpp>
 
+#include <steepwalk/base/contract.hpp>
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -14,20 +15,6 @@ namespace steepwalk::gait {
 namespace {
 
 using model::Leg;
-
-[[noreturn]] void fail(const char* key, double value, const char* allowed) {
-  std::ostringstream s;
-  s << "GaitConfig: " << key << " = " << value << " is out of range; allowed: " << allowed;
-  throw std::invalid_argument(s.str());
-}
-
-void check_positive(const char* key, double v) {
-  if (!(v > 0.0) || !std::isfinite(v)) fail(key, v, "> 0 (finite)");
-}
-
-void check_fraction(const char* key, double v, double lo, double hi, const char* allowed) {
-  if (!(v > lo && v < hi)) fail(key, v, allowed);
-}
 
 Vec3 unit_or_z(const Vec3& n) noexcept {
   const double len = n.norm();
@@ -55,24 +42,30 @@ const char* phase_name(Phase p) noexcept {
 }
 
 void GaitConfig::validate() const {
-  check_positive("touchdown_force_N", touchdown_force_N);
-  check_positive("search_speed_m_s", search_speed_m_s);
-  check_positive("search_limit_m", search_limit_m);
-  if (!(sigma_min_stop_m >= 0.0) || !std::isfinite(sigma_min_stop_m))
-    fail("sigma_min_stop_m", sigma_min_stop_m, ">= 0");
-  check_positive("liftoff_clearance_m", liftoff_clearance_m);
-  check_positive("approach_height_m", approach_height_m);
-  check_fraction("apex_fraction", apex_fraction, 0.0, 1.0, "0 < apex_fraction < 1");
-  check_fraction("liftoff_fraction", liftoff_fraction, 0.0, apex_fraction, "0 < liftoff_fraction < apex_fraction");
-  check_fraction("approach_fraction", approach_fraction, apex_fraction, 1.0, "apex_fraction < approach_fraction < 1");
-  check_positive("region_area_tolerance_m2", region_area_tolerance_m2);
-  if (region_max_vertices < 3 || region_max_vertices > kMaxRegionVertices)
-    fail("region_max_vertices", region_max_vertices, "3 ... 32");
-  if (!(region_margin_m >= 0.0) || !std::isfinite(region_margin_m)) fail("region_margin_m", region_margin_m, ">= 0");
-  check_positive("target_check_residual", target_check_residual);
-  check_fraction("target_move_fraction", target_move_fraction, 0.0, 1.0 + 1e-12, "0 < target_move_fraction <= 1");
-  if (target_max_moves < 0 || target_max_moves > 1000) fail("target_max_moves", target_max_moves, "0 ... 1000");
-  if (!(reach_margin_m >= 0.0 && reach_margin_m <= 0.2)) fail("reach_margin_m", reach_margin_m, "[0, 0.2]");
+  using base::Range;
+  constexpr std::string_view who = "GaitConfig";
+  base::require_in(who, "touchdown_force_N", touchdown_force_N, base::kPositive);
+  base::require_in(who, "search_speed_m_s", search_speed_m_s, base::kPositive);
+  base::require_in(who, "search_limit_m", search_limit_m, base::kPositive);
+  base::require_in(who, "sigma_min_stop_m", sigma_min_stop_m, base::kNonNegative);
+  base::require_in(who, "liftoff_clearance_m", liftoff_clearance_m, base::kPositive);
+  base::require_in(who, "approach_height_m", approach_height_m, base::kPositive);
+  base::require_in(who, "apex_fraction", apex_fraction, Range::open(0.0, 1.0));
+  if (!(liftoff_fraction > 0.0 && liftoff_fraction < apex_fraction)) {
+    base::fail_range(who, "liftoff_fraction", base::format_number(liftoff_fraction),
+                     "(0, apex_fraction = " + base::format_number(apex_fraction) + ")");
+  }
+  if (!(approach_fraction > apex_fraction && approach_fraction < 1.0)) {
+    base::fail_range(who, "approach_fraction", base::format_number(approach_fraction),
+                     "(apex_fraction = " + base::format_number(apex_fraction) + ", 1)");
+  }
+  base::require_in(who, "region_area_tolerance_m2", region_area_tolerance_m2, base::kPositive);
+  base::require_in(who, "region_max_vertices", region_max_vertices, 3, kMaxRegionVertices);
+  base::require_in(who, "region_margin_m", region_margin_m, base::kNonNegative);
+  base::require_in(who, "target_check_residual", target_check_residual, base::kPositive);
+  base::require_in(who, "target_move_fraction", target_move_fraction, Range::open_closed(0.0, 1.0));
+  base::require_in(who, "target_max_moves", target_max_moves, 0, 1000);
+  base::require_in(who, "reach_margin_m", reach_margin_m, Range::closed(0.0, 0.2));
 }
 
 namespace {

@@ -1,2 +1,2 @@
-# steepwalk::model — HyQ kinematic tree, kinematics, IK, inertias, gravity and torque limits (Eigen only).
-steepwalk_add_module(model SOURCES hyq_model.cpp hyq_parameters.cpp DEPS Eigen3::Eigen)
+# steepwalk::model — HyQ kinematic tree, kinematics, IK, inertias, gravity and torque limits (base and Eigen only).
+steepwalk_add_module(model SOURCES hyq_model.cpp hyq_parameters.cpp DEPS steepwalk::base Eigen3::Eigen)

@@ -1,12 +1,13 @@
 #include "steepwalk/model/hyq_model.hpp"
 
+#include <steepwalk/base/contract.hpp>
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -49,16 +50,11 @@ double lever_arm(double a, double b, double included_angle) noexcept {
   return a * std::sin(std::acos(cos_ac));
 }
 
-// ---- configuration-time validation: every failure names the key and the value ----
+// ---- configuration-time validation: every failure names the key and the value (base/contract.hpp) ----
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+constexpr std::string_view kWho = "HyqModel";
 
-// Concatenates string-like parts into one string (one allocation pattern, configuration time only).
+// Concatenates string-like parts into one string (configuration time only).
 template <typename... Parts>
 std::string cat(const Parts&... parts) {
   std::string s;
@@ -67,27 +63,27 @@ std::string cat(const Parts&... parts) {
 }
 
 [[noreturn]] void fail(const std::string& key, const std::string& what) {
-  throw std::invalid_argument(cat("HyqModel: ", key, " ", what));
+  throw std::invalid_argument(cat(std::string(kWho), ": ", key, " ", what));
 }
 
 void check_finite(const std::string& key, double v) {
-  if (!std::isfinite(v)) fail(key, cat("= ", number(v), " is not finite"));
+  if (!std::isfinite(v)) base::fail(kWho, key, base::format_number(v), "is not finite");
 }
 void check_positive(const std::string& key, double v) {
   check_finite(key, v);
-  if (!(v > 0.0)) fail(key, cat("= ", number(v), " must be > 0"));
+  if (!(v > 0.0)) base::fail(kWho, key, base::format_number(v), "must be > 0");
 }
 void check_nonnegative(const std::string& key, double v) {
   check_finite(key, v);
-  if (!(v >= 0.0)) fail(key, cat("= ", number(v), " must be >= 0"));
+  if (!(v >= 0.0)) base::fail(kWho, key, base::format_number(v), "must be >= 0");
 }
 void check_finite(const std::string& key, const Vec3& v) {
-  for (int i = 0; i < 3; ++i) check_finite(cat(key, "[", std::to_string(i), "]"), v[i]);
+  for (int i = 0; i < 3; ++i) check_finite(base::indexed(key, i), v[i]);
 }
 void check_unit(const std::string& key, const Vec3& v) {
   check_finite(key, v);
   if (std::abs(v.norm() - 1.0) > kStructureTol)
-    fail(key, cat("has norm ", number(v.norm()), ", must be a unit vector"));
+    fail(key, cat("has norm ", base::format_number(v.norm()), ", must be a unit vector"));
 }
 
 void check_inertia(const std::string& key, const RigidBodyInertia& b) {
@@ -95,7 +91,7 @@ void check_inertia(const std::string& key, const RigidBodyInertia& b) {
   check_finite(cat(key, ".com"), b.com);
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
-      check_finite(cat(key, ".inertia_com(", std::to_string(i), ",", std::to_string(j), ")"), b.inertia_com(i, j));
+      check_finite(base::indexed(cat(key, ".inertia_com"), i, j), b.inertia_com(i, j));
     }
   }
   const std::string ikey = cat(key, ".inertia_com");
@@ -105,12 +101,12 @@ void check_inertia(const std::string& key, const RigidBodyInertia& b) {
   const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
   const Vec3& lambda = eig.eigenvalues();  // ascending
   if (!(lambda[0] > 0.0)) {
-    fail(ikey, cat("is not positive definite (smallest eigenvalue ", number(lambda[0]), ")"));
+    fail(ikey, cat("is not positive definite (smallest eigenvalue ", base::format_number(lambda[0]), ")"));
   }
   // Principal moments of a real mass distribution satisfy I1 + I2 ≥ I3.
   if (lambda[0] + lambda[1] < lambda[2] * (1.0 - 1e-9)) {
-    fail(ikey, cat("violates the triangle inequality (principal moments ", number(lambda[0]), ", ", number(lambda[1]),
-                   ", ", number(lambda[2]), ")"));
+    fail(ikey, cat("violates the triangle inequality (principal moments ", base::format_number(lambda[0]), ", ",
+                   base::format_number(lambda[1]), ", ", base::format_number(lambda[2]), ")"));
   }
 }
 
@@ -126,10 +122,12 @@ void validate_leg(const LegParameters& lp, const std::string& k) {
     check_finite(cat(k, ".position_lower", jn), lo);
     check_finite(cat(k, ".position_upper", jn), hi);
     if (!(lo < hi)) {
-      fail(cat(k, ".position_lower", jn), cat("= ", number(lo), " must be < position_upper", jn, " = ", number(hi)));
+      fail(cat(k, ".position_lower", jn),
+           cat("= ", base::format_number(lo), " must be < position_upper", jn, " = ", base::format_number(hi)));
     }
     if (lo < -kPi || hi > kPi) {
-      fail(cat(k, ".position", jn), cat("range [", number(lo), ", ", number(hi), "] must lie within [-pi, pi]"));
+      fail(cat(k, ".position", jn),
+           cat("range [", base::format_number(lo), ", ", base::format_number(hi), "] must lie within [-pi, pi]"));
     }
     check_positive(cat(k, ".effort_limit_Nm", jn), lp.effort_limit_Nm[j]);
     check_positive(cat(k, ".velocity_limit", jn), lp.velocity_limit[j]);
@@ -139,7 +137,7 @@ void validate_leg(const LegParameters& lp, const std::string& k) {
   check_finite(cat(k, ".foot_origin.xyz"), lp.foot_origin.xyz);
   check_finite(cat(k, ".foot_origin.rpy"), lp.foot_origin.rpy);
   if (lp.lever_theta_sign != 1.0 && lp.lever_theta_sign != -1.0) {
-    fail(cat(k, ".lever_theta_sign"), cat("= ", number(lp.lever_theta_sign), " must be +1 or -1"));
+    fail(cat(k, ".lever_theta_sign"), cat("= ", base::format_number(lp.lever_theta_sign), " must be +1 or -1"));
   }
 }
 
@@ -157,19 +155,19 @@ void validate(const ModelParameters& p) {
   check_positive("lever.b2", g.b2);
   check_finite("lever.eps22", g.eps22);
   if (p.torque_limit_model != TorqueLimitModel::kUrdfConstant && p.torque_limit_model != TorqueLimitModel::kLeverArm) {
-    fail("torque_limit_model",
-         cat("= ", std::to_string(static_cast<int>(p.torque_limit_model)), " is not a known model"));
+    base::fail(kWho, "torque_limit_model", base::format_number(static_cast<int>(p.torque_limit_model)),
+               "is not a known model");
   }
   check_positive("cylinder_force_max_N", p.cylinder_force_max_N);
   for (int i = 0; i < kNumJoints; ++i) {
-    const std::string key = cat("default_pose[", std::to_string(i), "]");
+    const std::string key = base::indexed("default_pose", i);
     const double q = p.default_pose[i];
     check_finite(key, q);
     const LegParameters& lp = p.legs[i / kJointsPerLeg];
     const int j = i % kJointsPerLeg;
     if (q < lp.position_lower[j] || q > lp.position_upper[j]) {
-      fail(key, cat("= ", number(q), " is outside the joint limits [", number(lp.position_lower[j]), ", ",
-                    number(lp.position_upper[j]), "]"));
+      fail(key, cat("= ", base::format_number(q), " is outside the joint limits [",
+                    base::format_number(lp.position_lower[j]), ", ", base::format_number(lp.position_upper[j]), "]"));
     }
   }
 }
@@ -231,8 +229,8 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
     g.e_a = f.axis_B[0];
     const Vec3 u = f.axis_B[1];
     if (std::abs(g.e_a.dot(u)) > kStructureTol) {
-      fail(cat(k, ".joint_axis"),
-           cat("HFE must be perpendicular to HAA for the closed-form IK (cos = ", number(g.e_a.dot(u)), ")"));
+      fail(cat(k, ".joint_axis"), cat("HFE must be perpendicular to HAA for the closed-form IK (cos = ",
+                                      base::format_number(g.e_a.dot(u)), ")"));
     }
     if (f.axis_B[2].cross(u).norm() > kStructureTol) {
       fail(cat(k, ".joint_axis"), "KFE must be parallel to HFE for the closed-form IK");
@@ -246,7 +244,7 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
     const std::array<const Vec3*, 3> offsets{&hfe, &upper, &lower};
     for (int i = 0; i < 3; ++i) {
       if (std::abs(offsets[i]->dot(u)) > kStructureTol) {
-        fail(k, cat("offset ", names[i], " has a component ", number(offsets[i]->dot(u)),
+        fail(k, cat("offset ", names[i], " has a component ", base::format_number(offsets[i]->dot(u)),
                     " m along the HFE axis; the closed-form IK needs a planar leg"));
       }
     }

@@ -1,12 +1,11 @@
 // SafetyMonitor: the conditions, timers and ways back of the policy table in safety_monitor.hpp / docs/safety.md.
 #include <steepwalk/safety/safety_monitor.hpp>
 
+#include <steepwalk/base/contract.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
-#include <stdexcept>
-#include <string>
 
 namespace steepwalk::safety {
 
@@ -18,31 +17,6 @@ namespace {
 
 // Timers sum dt of about 1e-3 s; a tolerance far below one tick keeps 100 × 0.001 from falling short of 0.1.
 constexpr double kTimeEpsilon_s = 1e-9;
-
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
-[[noreturn]] void fail(const char* key, const std::string& value, const std::string& allowed) {
-  throw std::invalid_argument(std::string("SafetyConfig: ") + key + " = " + value +
-                              " is out of range; allowed: " + allowed);
-}
-
-// lo < v ≤ hi (lo_open) or lo ≤ v ≤ hi; NaN fails both.
-void check(const char* key, double v, double lo, double hi, bool lo_open, bool hi_open = false) {
-  const bool above = lo_open ? v > lo : v >= lo;
-  const bool below = hi_open ? v < hi : v <= hi;
-  if (!(above && below)) {
-    fail(key, num(v), std::string(lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + (hi_open ? ")" : "]"));
-  }
-}
-
-void check_int(const char* key, int v, int lo, int hi) {
-  if (v < lo || v > hi) fail(key, std::to_string(v), "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-}
 
 bool all_finite(const double* p, int n) noexcept {
   if (p == nullptr) return false;
@@ -78,25 +52,28 @@ const char* level_name(Level level) noexcept {
 }
 
 void SafetyConfig::validate() const {
+  using base::Range;
   constexpr double kPi = std::numbers::pi;
-  check("max_roll_pitch_rad", max_roll_pitch_rad, 0.0, kPi / 2.0, true, true);
-  check("joint_limit_margin_rad", joint_limit_margin_rad, 0.0, 0.5, false);
+  constexpr std::string_view who = "SafetyConfig";
+  base::require_in(who, "max_roll_pitch_rad", max_roll_pitch_rad, Range::open(0.0, kPi / 2.0));
+  base::require_in(who, "joint_limit_margin_rad", joint_limit_margin_rad, Range::closed(0.0, 0.5));
   if (!(joint_sensor_slack_rad > 2.0 * joint_limit_margin_rad && joint_sensor_slack_rad <= kPi)) {
-    fail("joint_sensor_slack_rad", num(joint_sensor_slack_rad),
-         "(2 * joint_limit_margin_rad = " + num(2.0 * joint_limit_margin_rad) + ", " + num(kPi) + "]");
+    base::fail_range(who, "joint_sensor_slack_rad", base::format_number(joint_sensor_slack_rad),
+                     "(2 * joint_limit_margin_rad = " + base::format_number(2.0 * joint_limit_margin_rad) + ", " +
+                         base::format_number(kPi) + "]");
   }
-  check("max_joint_speed_rad_s", max_joint_speed_rad_s, 0.0, 1000.0, true);
-  check("max_joint_torque_Nm", max_joint_torque_Nm, 0.0, 1e4, true);
-  check("max_gyro_rad_s", max_gyro_rad_s, 0.0, 1000.0, true);
-  check("max_acc_m_s2", max_acc_m_s2, 0.0, 1e4, true);
-  check("quat_norm_tolerance", quat_norm_tolerance, 0.0, 0.5, true);
-  check("max_sensor_gap_s", max_sensor_gap_s, 0.0, 1.0, true);
-  check("saturation_time_s", saturation_time_s, 0.0, 60.0, true);
-  check("slip_speed_m_s", slip_speed_m_s, 0.0, 10.0, true);
-  check("slip_time_s", slip_time_s, 0.0, 10.0, true);
-  check("contact_loss_time_s", contact_loss_time_s, 0.0, 10.0, false);
-  check_int("sensor_fault_ticks_to_latch", sensor_fault_ticks_to_latch, 1, 1000000);
-  check_int("recover_ticks", recover_ticks, 1, 1000000);
+  base::require_in(who, "max_joint_speed_rad_s", max_joint_speed_rad_s, Range::open_closed(0.0, 1000.0));
+  base::require_in(who, "max_joint_torque_Nm", max_joint_torque_Nm, Range::open_closed(0.0, 1e4));
+  base::require_in(who, "max_gyro_rad_s", max_gyro_rad_s, Range::open_closed(0.0, 1000.0));
+  base::require_in(who, "max_acc_m_s2", max_acc_m_s2, Range::open_closed(0.0, 1e4));
+  base::require_in(who, "quat_norm_tolerance", quat_norm_tolerance, Range::open_closed(0.0, 0.5));
+  base::require_in(who, "max_sensor_gap_s", max_sensor_gap_s, Range::open_closed(0.0, 1.0));
+  base::require_in(who, "saturation_time_s", saturation_time_s, Range::open_closed(0.0, 60.0));
+  base::require_in(who, "slip_speed_m_s", slip_speed_m_s, Range::open_closed(0.0, 10.0));
+  base::require_in(who, "slip_time_s", slip_time_s, Range::open_closed(0.0, 10.0));
+  base::require_in(who, "contact_loss_time_s", contact_loss_time_s, Range::closed(0.0, 10.0));
+  base::require_in(who, "sensor_fault_ticks_to_latch", sensor_fault_ticks_to_latch, 1, 1000000);
+  base::require_in(who, "recover_ticks", recover_ticks, 1, 1000000);
 }
 
 SafetyMonitor::SafetyMonitor(const SafetyConfig& config, const model::HyqModel& model) : config_(config) {

@@ -21,7 +21,7 @@ steepwalk_add_test(control_wbc
 steepwalk_add_test(control_config
   SOURCES control_config_test.cpp
   LIBS steepwalk::control steepwalk_testing
-  REQS SW-CTRL-001 SW-CTRL-002 SW-CTRL-120 SW-CTRL-121
+  REQS SW-BASE-001 SW-CTRL-001 SW-CTRL-002 SW-CTRL-120 SW-CTRL-121
   LABELS control unit
   TIMEOUT 60)
 

@@ -285,7 +285,7 @@ BOOST_AUTO_TEST_CASE(output_is_clamped_and_slew_limited) {
   for (int k = 0; k < 10; ++k) {
     wbc.compute(in, out);
     BOOST_TEST((out.tau - prev).cwiseAbs().maxCoeff() <= 5.0 + 1e-12);
-    BOOST_TEST((out.faults & kFaultSlewLimited) != 0u);
+    BOOST_TEST(out.slew_limited);
     for (int j = 0; j < 12; ++j) BOOST_TEST(std::abs(out.tau[j]) <= out.tau_max[j]);
     prev = out.tau;
   }

@@ -11,7 +11,7 @@ steepwalk_add_test(estimation_forces
 steepwalk_add_test(estimation_contact
   SOURCES estimation_contact_test.cpp
   LIBS steepwalk::estimation steepwalk_testing
-  REQS SW-EST-004 SW-EST-005
+  REQS SW-BASE-001 SW-EST-004 SW-EST-005
   LABELS estimation property
   ENV "RC_PARAMS=seed=60025 max_success=300")
 

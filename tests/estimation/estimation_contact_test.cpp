@@ -137,7 +137,7 @@ BOOST_AUTO_TEST_CASE(configuration_is_validated) {
       {[](se::EstimatorConfig& c) { c.position_blend = -0.1; }, "position_blend", "-0.1"},
       {[](se::EstimatorConfig& c) { c.slip_filter_blend = 2.0; }, "slip_filter_blend", "2"},
       {[](se::EstimatorConfig& c) { c.nominal_dt_s = 0.0; }, "nominal_dt_s", "0"},
-      {[](se::EstimatorConfig& c) { c.max_dt_s = 1e-4; }, "max_dt_s", "0.0001"},
+      {[](se::EstimatorConfig& c) { c.max_dt_s = 1e-4; }, "max_dt_s", "1e-04"},
       {[](se::EstimatorConfig& c) { c.quat_norm_tolerance = 1.0; }, "quat_norm_tolerance", "1"},
       {[](se::EstimatorConfig& c) { c.max_specific_force_mps2 = -5.0; }, "max_specific_force_mps2", "-5"},
       {[](se::EstimatorConfig& c) { c.max_gyro_rad_s = 0.0; }, "max_gyro_rad_s", "0"},

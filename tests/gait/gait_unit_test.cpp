@@ -587,7 +587,7 @@ BOOST_AUTO_TEST_CASE(no_torque_jump_across_liftoff_and_touchdown) {
         max_step_other = std::max(max_step_other, step);
       }
     }
-    slew = slew || (r.out.faults & control::kFaultSlewLimited) != 0;
+    slew = slew || r.out.slew_limited;
     prev = r.out.tau;
     have_prev = true;
     ++since_liftoff;

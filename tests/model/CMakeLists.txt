@@ -31,7 +31,7 @@ steepwalk_add_test(model_torque_limits
 steepwalk_add_test(model_parameters
   SOURCES model_parameters_test.cpp
   LIBS steepwalk::model steepwalk_testing
-  REQS SW-MODEL-013
+  REQS SW-BASE-001 SW-MODEL-013
   LABELS model)
 
 steepwalk_add_test(model_allocation

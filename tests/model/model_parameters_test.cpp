@@ -73,7 +73,7 @@ BOOST_AUTO_TEST_CASE(invalid_parameters_are_rejected_with_the_key_in_the_message
       {"triangle inequality",
        [](ModelParameters& p) { leg(p, Leg::kLH).link_inertia[1].inertia_com = Vec3(0.001, 0.001, 0.01).asDiagonal(); },
        {"legs.LH.link_inertia.upperleg.inertia_com", "triangle"}},
-      {"NaN in an inertia", [](ModelParameters& p) { p.trunk.inertia_com(2, 1) = kNan; }, {"trunk.inertia_com(2,1)"}},
+      {"NaN in an inertia", [](ModelParameters& p) { p.trunk.inertia_com(2, 1) = kNan; }, {"trunk.inertia_com[2][1]"}},
       {"NaN CoM",
        [](ModelParameters& p) { leg(p, Leg::kLF).link_inertia[0].com.y() = kNan; },
        {"legs.LF.link_inertia.hipassembly.com[1]", "nan"}},

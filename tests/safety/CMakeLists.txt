@@ -11,7 +11,7 @@ steepwalk_add_test(safety_monitor
 steepwalk_add_test(safety_config
   SOURCES safety_config_test.cpp
   LIBS steepwalk::safety steepwalk_testing
-  REQS SW-SAFE-017
+  REQS SW-BASE-001 SW-SAFE-017
   LABELS safety unit
   TIMEOUT 60)
 

@@ -28,10 +28,15 @@ std::string message_of(const SafetyConfig& c) {
   return "";
 }
 
+// A bad value and how the message must print it: the shortest decimal that reads back to it (base/contract.hpp).
+struct BadValue {
+  double value;
+  std::string text;
+};
 struct DoubleKey {
   std::string key;
   double SafetyConfig::*member;
-  std::vector<double> bad;
+  std::vector<BadValue> bad;
   std::string allowed;
 };
 struct IntKey {
@@ -55,28 +60,43 @@ BOOST_AUTO_TEST_CASE(defaults_are_valid) {
 
 BOOST_AUTO_TEST_CASE(every_double_key_names_key_value_and_range) {
   const std::vector<DoubleKey> keys = {
-      {"max_roll_pitch_rad", &SafetyConfig::max_roll_pitch_rad, {0.0, -0.1, 1.6, kNaN}, "(0, 1.5707963267948966)"},
-      {"joint_limit_margin_rad", &SafetyConfig::joint_limit_margin_rad, {-0.01, 0.51, kNaN}, "[0, 0.5]"},
-      {"max_joint_speed_rad_s", &SafetyConfig::max_joint_speed_rad_s, {0.0, 1001.0, kNaN}, "(0, 1000]"},
-      {"max_joint_torque_Nm", &SafetyConfig::max_joint_torque_Nm, {0.0, 2e4, kNaN}, "(0, 10000]"},
-      {"max_gyro_rad_s", &SafetyConfig::max_gyro_rad_s, {-1.0, 1e4, kNaN}, "(0, 1000]"},
-      {"max_acc_m_s2", &SafetyConfig::max_acc_m_s2, {0.0, 1e5, kNaN}, "(0, 10000]"},
-      {"quat_norm_tolerance", &SafetyConfig::quat_norm_tolerance, {0.0, 0.6, kNaN}, "(0, 0.5]"},
-      {"max_sensor_gap_s", &SafetyConfig::max_sensor_gap_s, {0.0, 2.0, kNaN}, "(0, 1]"},
-      {"saturation_time_s", &SafetyConfig::saturation_time_s, {0.0, 61.0, kNaN}, "(0, 60]"},
-      {"slip_speed_m_s", &SafetyConfig::slip_speed_m_s, {0.0, 11.0, kNaN}, "(0, 10]"},
-      {"slip_time_s", &SafetyConfig::slip_time_s, {0.0, 11.0, kNaN}, "(0, 10]"},
-      {"contact_loss_time_s", &SafetyConfig::contact_loss_time_s, {-0.001, 11.0, kNaN}, "[0, 10]"},
+      {"max_roll_pitch_rad",
+       &SafetyConfig::max_roll_pitch_rad,
+       {{0.0, "0"}, {-0.1, "-0.1"}, {1.6, "1.6"}, {kNaN, "nan"}},
+       "(0, 1.5707963267948966)"},
+      {"joint_limit_margin_rad",
+       &SafetyConfig::joint_limit_margin_rad,
+       {{-0.01, "-0.01"}, {0.51, "0.51"}, {kNaN, "nan"}},
+       "[0, 0.5]"},
+      {"max_joint_speed_rad_s",
+       &SafetyConfig::max_joint_speed_rad_s,
+       {{0.0, "0"}, {1001.0, "1001"}, {kNaN, "nan"}},
+       "(0, 1000]"},
+      {"max_joint_torque_Nm",
+       &SafetyConfig::max_joint_torque_Nm,
+       {{0.0, "0"}, {2e4, "20000"}, {kNaN, "nan"}},
+       "(0, 10000]"},
+      {"max_gyro_rad_s", &SafetyConfig::max_gyro_rad_s, {{-1.0, "-1"}, {1e4, "10000"}, {kNaN, "nan"}}, "(0, 1000]"},
+      {"max_acc_m_s2", &SafetyConfig::max_acc_m_s2, {{0.0, "0"}, {1e5, "1e+05"}, {kNaN, "nan"}}, "(0, 10000]"},
+      {"quat_norm_tolerance",
+       &SafetyConfig::quat_norm_tolerance,
+       {{0.0, "0"}, {0.6, "0.6"}, {kNaN, "nan"}},
+       "(0, 0.5]"},
+      {"max_sensor_gap_s", &SafetyConfig::max_sensor_gap_s, {{0.0, "0"}, {2.0, "2"}, {kNaN, "nan"}}, "(0, 1]"},
+      {"saturation_time_s", &SafetyConfig::saturation_time_s, {{0.0, "0"}, {61.0, "61"}, {kNaN, "nan"}}, "(0, 60]"},
+      {"slip_speed_m_s", &SafetyConfig::slip_speed_m_s, {{0.0, "0"}, {11.0, "11"}, {kNaN, "nan"}}, "(0, 10]"},
+      {"slip_time_s", &SafetyConfig::slip_time_s, {{0.0, "0"}, {11.0, "11"}, {kNaN, "nan"}}, "(0, 10]"},
+      {"contact_loss_time_s",
+       &SafetyConfig::contact_loss_time_s,
+       {{-0.001, "-0.001"}, {11.0, "11"}, {kNaN, "nan"}},
+       "[0, 10]"},
   };
   for (const DoubleKey& k : keys) {
-    for (const double v : k.bad) {
+    for (const BadValue& v : k.bad) {
       SafetyConfig c;
-      c.*k.member = v;
-      std::ostringstream value;
-      value.precision(17);
-      value << v;
+      c.*k.member = v.value;
       const std::string expected =
-          "SafetyConfig: " + k.key + " = " + value.str() + " is out of range; allowed: " + k.allowed;
+          "SafetyConfig: " + k.key + " = " + v.text + " is out of range; allowed: " + k.allowed;
       BOOST_TEST(message_of(c) == expected);
       BOOST_CHECK_THROW(SafetyMonitor{c}, std::invalid_argument);
     }
@@ -85,8 +105,11 @@ BOOST_AUTO_TEST_CASE(every_double_key_names_key_value_and_range) {
 
 BOOST_AUTO_TEST_CASE(integer_keys) {
   const std::vector<IntKey> keys = {
-      {"sensor_fault_ticks_to_latch", &SafetyConfig::sensor_fault_ticks_to_latch, {0, -5, 1000001}, "[1, 1000000]"},
-      {"recover_ticks", &SafetyConfig::recover_ticks, {0, -1, 2000000}, "[1, 1000000]"},
+      {"sensor_fault_ticks_to_latch",
+       &SafetyConfig::sensor_fault_ticks_to_latch,
+       {0, -5, 1000001},
+       "integers in [1, 1000000]"},
+      {"recover_ticks", &SafetyConfig::recover_ticks, {0, -1, 2000000}, "integers in [1, 1000000]"},
   };
   for (const IntKey& k : keys) {
     for (const int v : k.bad) {
@@ -103,7 +126,7 @@ BOOST_AUTO_TEST_CASE(sensor_slack_must_exceed_twice_the_margin) {
   c.joint_limit_margin_rad = 0.3;  // 2 · margin = 0.6 > the default slack 0.5
   BOOST_TEST(message_of(c) ==
              "SafetyConfig: joint_sensor_slack_rad = 0.5 is out of range; allowed: (2 * joint_limit_margin_rad = "
-             "0.59999999999999998, 3.1415926535897931]");
+             "0.6, 3.141592653589793]");
   c.joint_sensor_slack_rad = 0.61;
   BOOST_TEST(message_of(c).empty());
   c.joint_sensor_slack_rad = kNaN;

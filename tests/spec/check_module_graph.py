@@ -13,21 +13,23 @@ import sys
 # Allowed steepwalk dependencies of each module library (direct links). Third-party libraries other than the
 # forbidden ones below are not restricted here.
 ALLOWED = {
-    "steepwalk_qp": set(),
-    "steepwalk_model": set(),
-    "steepwalk_estimation": {"model"},
-    "steepwalk_safety": {"model"},
-    "steepwalk_control": {"model", "qp"},
-    "steepwalk_gait": {"control", "model", "qp"},
+    # the contract idiom and number format: the standard library only; every module may use it
+    "steepwalk_base": set(),
+    "steepwalk_qp": {"base"},
+    "steepwalk_model": {"base"},
+    "steepwalk_estimation": {"base", "model"},
+    "steepwalk_safety": {"base", "model"},
+    "steepwalk_control": {"base", "model", "qp"},
+    "steepwalk_gait": {"base", "control", "model", "qp"},
     # the C ABI composes the tick
-    "steepwalk": {"qp", "model", "estimation", "safety", "control", "gait"},
+    "steepwalk": {"base", "qp", "model", "estimation", "safety", "control", "gait"},
     # the simulator uses the model (and the ABI's plain C types, a header only)
-    "steepwalk_sim": {"model"},
+    "steepwalk_sim": {"base", "model"},
     # the groove-walk harness closes the loop: simulator + the controller through its C ABI only
-    "steepwalk_harness": {"sim", "model", "steepwalk"},
+    "steepwalk_harness": {"base", "sim", "model", "steepwalk"},
 }
-CORE = {"steepwalk_qp", "steepwalk_model", "steepwalk_estimation", "steepwalk_safety", "steepwalk_control",
-        "steepwalk_gait", "steepwalk"}
+CORE = {"steepwalk_base", "steepwalk_qp", "steepwalk_model", "steepwalk_estimation", "steepwalk_safety",
+        "steepwalk_control", "steepwalk_gait", "steepwalk"}
 FORBIDDEN_IN_CORE = re.compile(r"(?i)(cgal|fcl|mujoco|steepwalk(::|_)sim)")
 FORBIDDEN_IN_SIM = re.compile(r"(?i)(cgal|fcl|mujoco)")
 

@@ -21,6 +21,7 @@
 // kFaultWrenchResidual (Remark 4: the QP "succeeds" but the terrain cannot hold the robot) and also degrades.
 #pragma once
 
+#include <steepwalk/faults.h>
 #include <steepwalk/control/centroidal.hpp>
 #include <steepwalk/control/config.hpp>
 #include <steepwalk/control/grf_optimizer.hpp>
@@ -43,17 +44,17 @@ enum class TickStatus : std::int8_t {
 };
 [[nodiscard]] const char* tick_status_name(TickStatus s) noexcept;  ///< "ok", "degraded", "invalid-input"
 
-/// Fault bits of ControlOutput::faults.
-enum FaultBit : std::uint32_t {
-  kFaultQpFallback = 1u << 0,        ///< this tick's GRFs are the fallback, not a certified QP answer
-  kFaultWrenchResidual = 1u << 1,    ///< ‖A f − b‖ stayed above its threshold (Remark 4)
-  kFaultHalt = 1u << 2,              ///< max_fallback_ticks consecutive fallbacks: halt the gait, hold stance
-  kFaultTorqueSaturation = 1u << 3,  ///< at least one joint was clamped to τ_max(q) this tick
-  kFaultInvalidInput = 1u << 4,      ///< the input check failed
-  kFaultReferenceIk = 1u << 5,       ///< a stance reference was unreachable or outside the joint limits
-  kFaultNoStance = 1u << 6,          ///< no leg in stance: no GRFs to distribute
-  kFaultSlewLimited = 1u << 7,       ///< at least one joint was slew-limited this tick (informational)
-};
+/// Fault bits of ControlOutput::faults: the SW_FAULT_* bits of <steepwalk/faults.h> that the controller raises (the
+/// tick reports them unchanged).
+inline constexpr std::uint32_t kFaultQpFallback = SW_FAULT_QP;                   ///< this tick's GRFs are the fallback
+inline constexpr std::uint32_t kFaultWrenchResidual = SW_FAULT_WRENCH_RESIDUAL;  ///< ‖A f − b‖ stayed large (Remark 4)
+inline constexpr std::uint32_t kFaultHalt = SW_FAULT_HALT;  ///< max_fallback_ticks consecutive fallbacks: halt, hold
+inline constexpr std::uint32_t kFaultTorqueSaturation = SW_FAULT_TORQUE_CLAMPED;  ///< a joint clamped this tick
+inline constexpr std::uint32_t kFaultInvalidInput = SW_FAULT_INVALID_INPUT;       ///< the input check failed
+inline constexpr std::uint32_t kFaultReferenceIk = SW_FAULT_REFERENCE;  ///< a stance reference was unreachable
+inline constexpr std::uint32_t kFaultNoStance = SW_FAULT_NO_STANCE;     ///< no leg in stance: no GRFs to distribute
+/// The bits whose presence makes a tick TickStatus::kDegraded.
+inline constexpr std::uint32_t kDegradingFaults = kFaultQpFallback | kFaultWrenchResidual | kFaultHalt | kFaultNoStance;
 
 /// Everything the controller reads per tick. Frames: W world (z up), B base. Leg order LF, RF, LH, RH.
 struct ControlInput {
@@ -81,7 +82,8 @@ struct ControlInput {
 /// Everything the controller reports per tick. Always fully written by compute().
 struct ControlOutput {
   TickStatus status = TickStatus::kInvalidInput;
-  std::uint32_t faults = 0;                   ///< FaultBit mask
+  std::uint32_t faults = 0;                   ///< SW_FAULT_* bits (the kFault* constants above)
+  bool slew_limited = false;                  ///< at least one joint was slew-limited this tick (informational)
   JointVector tau = JointVector::Zero();      ///< commanded torques (after slew limit and clamp), N m
   JointVector tau_ff = JointVector::Zero();   ///< eq. 9 on stance legs, gravity torques on swing legs, N m
   JointVector tau_pd = JointVector::Zero();   ///< eq. 10's PD term, N m (tau = protect(tau_ff + tau_pd))

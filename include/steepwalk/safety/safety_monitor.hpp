@@ -41,7 +41,7 @@
 // condition is never cleared by evidence from a tick that could not see the robot.
 #pragma once
 
-#include <steepwalk/steepwalk.h>
+#include <steepwalk/faults.h>
 #include <steepwalk/model/hyq_model.hpp>
 
 #include <array>
@@ -58,7 +58,7 @@ inline constexpr int kNumLevels = 4;
 /// The sensor-frame faults: the frame must not reach the estimator or the controller.
 inline constexpr std::uint32_t kSensorFaults = SW_FAULT_SENSOR_NONFINITE | SW_FAULT_SENSOR_RANGE | SW_FAULT_SENSOR_TIME;
 /// Bits of SafetyInput::controller_faults that degrade the tick (hold stance, gait halted): the controller's own
-/// degrading set (control::WholeBodyController reports TickStatus::kDegraded for exactly these).
+/// degrading set (control::kDegradingFaults: the WholeBodyController reports TickStatus::kDegraded for exactly these).
 inline constexpr std::uint32_t kDegradingControllerFaults =
     SW_FAULT_QP | SW_FAULT_WRENCH_RESIDUAL | SW_FAULT_HALT | SW_FAULT_NO_STANCE;
 /// Bits of SafetyInput::controller_faults passed through to the decision, this tick only, without raising the
