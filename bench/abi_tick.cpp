@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     }
   }
   if (ticks < 1) return 2;
-  const control::WholeBodyController wbc;
+  const control::WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   const control::ControlInput stand = control::test::groove_input(wbc, 50.0 * std::numbers::pi / 180.0);
   char error[256];
   sw_controller* c = sw_create(nullptr, error, sizeof error);

@@ -503,6 +503,56 @@ requirements:
     verification: "test: tests/spec/check_module_graph.py over the link properties CMake configured (module_graph.txt)"
     tests: [build_module_graph]
 
+  - id: SW-BASE-002
+    statement: >-
+      Every configuration section describes its keys once, by a visit_fields() function next to its struct
+      (steepwalk/base/fields.hpp), with the YAML spelling of each key and of each enum value; the tick's loader, its
+      writer and the documentation tables read that one description, so a key cannot be loadable and unwritten or
+      written under another name.
+    source: >-
+      STYLE.md "one folder, one idea"; before, the controller's keys were a table of lambdas in control and the other
+      sections a second table in the ABI, each section with its own error texts
+    verification: >-
+      test — tick_config loads a document with a key of every kind in every section, and checks that to_yaml()
+      prints every key of every section and reads back to the same configuration, bit for bit
+    tests: [tick_config]
+
+  - id: SW-TICK-001
+    statement: >-
+      The 1 kHz tick is the core module steepwalk::tick (include/steepwalk/tick/tick.hpp), split as Pinocchio splits
+      Model and Data: a TickModel holds the configuration validated once and the one HyqModel of the robot; a
+      TickData built for it holds every module's state (the modules refer to the TickModel's configuration and
+      model, none holds a copy); Status step(const TickModel&, const Sensors&, TickData&, Command&) noexcept runs
+      safety, estimation, the static walk and the whole-body controller without allocating, throwing or reading a
+      clock, and refuses a TickData of another TickModel (kInvalidArgument). A C++ host drives a walk through it
+      directly; the C ABI is marshalling over it.
+    source: >-
+      STYLE.md "immutable model, preallocated workspace" (Pinocchio Model/Data, MuJoCo mjModel/mjData); the tick had
+      lived inside the ABI's private class, so a C++ host had to go through a YAML file and the C types
+    verification: >-
+      test — tick_walk walks HyQ 2.5 m through the simulated 50° groove with TickModel, TickData and step() alone,
+      judged from the simulator's ground truth (travel ≥ 2.45 m, slip ≤ 2 cm per stance, tilt < 20°, drop < 0.15 m,
+      ≥ 99.9 % of ticks kOk) with zero allocations over the whole walk; abi_misuse runs the C ABI over the same tick
+    tests: [tick_walk, abi_misuse]
+  - id: SW-TICK-002
+    statement: >-
+      The tick's configuration is one YAML document: optional top-level keys preset (default | paper), variant and
+      damping, and the sections controller, estimator, safety, gait, baseline and model; an empty document is the
+      defaults. The preset is applied first, wherever it stands, and the sections change it. Errors throw
+      std::invalid_argument naming the section and key as the file spells them and the value: "configuration:
+      controller.mu = high is not a number", "configuration: controller.alpha = 0 is out of range; allowed: (0,
+      inf)", an unknown key with the section's known keys, a key of another section with that section ("it is a key
+      of the gait section (gait.t_swing_s)"), a duplicate key, a syntax error; a file's messages end with its path.
+      TickConfig::to_yaml() writes every key, and from_yaml() reads it back to the same configuration.
+    source: >-
+      STYLE.md "contracts that speak"; configuration validated once, with a clear error; the gait's parameters
+      belong to the gait's section
+    verification: >-
+      test — tick_config (every kind of key in every section, the preset, the file, unknown, moved and duplicate keys,
+      wrong types, out-of-range values, each message compared in full, the writer's round trip, TickModel's
+      validation); abi_misuse (the same through sw_create)
+    tests: [tick_config, abi_misuse]
+
   - id: SW-BASE-001
     statement: >-
       Every configuration-time check of the core uses one contract idiom (steepwalk/base/contract.hpp): a failed
@@ -523,22 +573,28 @@ requirements:
   # Requirements of the whole-body controller core, steepwalk::control (helper "control"; issue 3 §1 and §5).
   - id: SW-CTRL-001
     statement: >-
-      ControllerConfig holds every controller and static-walk parameter with the paper's Table 1 values as defaults
-      (μ 0.5, K_pcom, K_dcom, K_pbase, K_dbase, K_sw 300, D_sw 6, S_w, W_τ, α 0.01, f_min 0, f_max 10·m, stepLoff, stepH,
-      d, phase durations, h_d, gait RH RF LH LF) plus regularisation, pyramid, torque-row, stance PD, slew, fallback,
-      residual-fault and rate settings, and loads from YAML (from_yaml_string / from_yaml_file) with yaml-cpp; every key
-      is documented in docs/configuration.md.
+      ControllerConfig holds every whole-body-controller parameter with the paper's Table 1 values as defaults
+      (μ 0.5, K_pcom, K_dcom, K_pbase, K_dbase, K_sw 300, D_sw 6, S_w, W_τ, α 0.01, f_min 0, f_max 10·m) plus
+      regularisation, pyramid, torque-row, stance PD, slew, fallback, residual-fault and rate settings; the static
+      walk's Table 1 parameters (stepLoff, stepH, d, phase durations, h_d, gait RH RF LH LF) are gait::GaitConfig's.
+      Its keys are described once by visit_fields() (SW-BASE-002) and loaded from YAML by the tick (SW-TICK-002);
+      every key is documented in docs/configuration.md.
     source: "paper Table 1, Sec. 3, 5.3, 5.4; issue 3 §1 (configuration)"
-    verification: "test: defaults compared with Table 1; a YAML document setting every kind of key; file loading"
-    tests: [control_config]
+    verification: >-
+      test — control_config compares the defaults with Table 1; tick_config loads a document setting every kind of
+      key of every section and checks that the writer prints every key
+    tests: [control_config, tick_config]
   - id: SW-CTRL-002
     statement: >-
       The configuration is validated once; an unknown key, a wrong type, a syntax error or an out-of-range value throws
       std::invalid_argument whose message names the key, the value and the allowed range (the file too, when loaded
-      from one); the controller constructor validates as well.
+      from one). It is validated by ControllerConfig::validate(), which tick::TickModel calls once for the whole tick;
+      the controller holds a reference to the validated configuration and does not validate it again.
     source: "issue 3 §1; house style (contracts that speak)"
-    verification: "test: 27 out-of-range cases, unknown key, wrong types, syntax error, each message checked"
-    tests: [control_config]
+    verification: >-
+      test — control_config checks validate()'s messages field by field; tick_config the same through the YAML loader
+      (unknown key, wrong types, syntax error, out-of-range values, each message checked)
+    tests: [control_config, tick_config]
   - id: SW-CTRL-003
     statement: >-
       The desired wrench is b = [K_pcom e_x + K_dcom ė_x + m(ẍ^d − g_W); K_pbase e_R + K_dbase e_ω + I_G ω̇^d] with
@@ -1015,11 +1071,27 @@ requirements:
 
   - id: SW-ABI-009
     statement: >-
-      sw_create reads one YAML file (sections controller, estimator, safety, baseline; keys variant, damping);
+      sw_create reads one YAML file (the tick's configuration, SW-TICK-002: sections controller, estimator, safety,
+      gait, baseline, model; keys preset, variant, damping), sw_create_from_yaml the same document from a string;
       a missing file, an unknown section or key, a wrong type or an out-of-range value returns NULL with a message
       naming the file, section and key in `error` (truncated safely; NULL or zero-length buffers allowed).
     source: "issue 3 §1 (configuration validated once, with a clear error)"
     verification: "test: five bad files, tiny and NULL buffers, one good file"
+    tests: [abi_misuse]
+
+  - id: SW-ABI-031
+    statement: >-
+      steepwalk.h states the ABI stability rule: what is additive under the same SW_ABI_VERSION (a new function, a
+      new configuration key or section) and what breaks it (a struct's size, field order or type, SW_NUM_FAULT_BITS,
+      a signature, the meaning of an existing value, a removed function), with the version and SONAME then raised;
+      sw_abi_version() returns SW_ABI_VERSION. sw_create_from_yaml(text) is such an addition: the configuration as a
+      string (NULL or "" the defaults), with the same validation and messages as sw_create's file.
+    source: >-
+      a host that builds its configuration in memory (the harness, the hardware adapter) had to write a temporary
+      file; an integrator needs to know which changes of the library it can take without rebuilding
+    verification: >-
+      test — abi_misuse create_from_yaml_text (a good document, NULL and "", an out-of-range value with the message
+      compared in full, a syntax error, a NULL error buffer; sw_abi_version() == SW_ABI_VERSION)
     tests: [abi_misuse]
 
   - id: SW-ABI-010
@@ -1216,7 +1288,7 @@ requirements:
     tests: [safety_allocation]
   - id: SW-SAFE-017
     statement: >-
-      SafetyConfig::validate() (and the SafetyMonitor constructor) throws std::invalid_argument
+      SafetyConfig::validate() (called once by tick::TickModel) throws std::invalid_argument
       "SafetyConfig: <key> = <value> is out of range; allowed: <range>" for every key outside its documented range,
       NaN included.
     source: "common rules (configuration validated once, message naming key, value and range); docs/safety.md"
@@ -1287,7 +1359,7 @@ requirements:
     tests: [estimation_contact, estimation_sim_stand]
   - id: SW-EST-005
     statement: >-
-      EstimatorConfig::validate() (also called by the StateEstimator constructor) rejects every out-of-range or
+      EstimatorConfig::validate() (called once by tick::TickModel) rejects every out-of-range or
       non-finite parameter, among them contact_on_N ≤ contact_off_N, with std::invalid_argument naming the key, the
       value and the allowed range.
     source: "common rules (configuration-time validation); issue 3 §1 (errors name key, value and range)"
@@ -1450,8 +1522,8 @@ requirements:
   - id: SW-GAIT-005
     statement: >-
       reset(), walk(), halt(), update() and the queries are noexcept and allocate nothing (the support-region LPs and
-      the target QP checks included); time comes only from GaitInput::time_s; the constructor validates and sizes
-      everything.
+      the target QP checks included); time comes only from GaitInput::time_s; the constructor sizes everything (the
+      configurations are validated once, by the tick).
     source: "docs/architecture.md real-time rules; brief of the gait helper"
     verification: "test: gait_unit update_allocates_nothing runs 12 s of walking (a whole step) under AllocationGuard"
     tests: [gait_unit]

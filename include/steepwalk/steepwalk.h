@@ -13,6 +13,19 @@
  *
  * Conventions: leg order LF, RF, LH, RH; joints per leg HAA, HFE, KFE; signs and zeros of the hyq-description URDF.
  * World frame: z up, gravity -z. Base frame: x forward, y left, z up. SI units throughout.
+ *
+ * Defaults: sw_create(NULL) (or an empty configuration) gives the controller that the acceptance walks prove
+ * (docs/configuration.md); `preset: paper` gives the paper's choices instead.
+ *
+ * ABI stability (SW-ABI-031). SW_ABI_VERSION names the binary interface; sw_abi_version() returns the library's.
+ *   - Additive, same version: a new function; a new enumerator or fault bit name whose value was unused before AND
+ *     that changes no struct (fault bits below SW_NUM_FAULT_BITS are all used, so a new bit is not additive); a
+ *     new configuration key or section (older files keep loading, with the same meaning).
+ *   - Breaking, SW_ABI_VERSION + 1 and the SONAME libsteepwalk.so.<version>: any change of a struct's size or
+ *     field order or type (a new field, SW_NUM_FAULT_BITS), of a function's signature, of an existing value's
+ *     meaning (status, phase, fault bit), or a removed function; a changed default of the configuration is
+ *     announced in the release notes and keeps the version only when the tested configuration changes with it.
+ * A host checks sw_abi_version() == SW_ABI_VERSION at start-up and refuses to run on a mismatch.
  */
 #ifndef STEEPWALK_STEEPWALK_H
 #define STEEPWALK_STEEPWALK_H
@@ -122,7 +135,9 @@ typedef struct sw_telemetry_ext {
 typedef struct sw_controller sw_controller;
 
 int32_t sw_abi_version(void);
-sw_controller* sw_create(const char* config_path /* NULL: built-in defaults */, char* error, size_t error_len);
+/** Create a controller from the YAML configuration file at config_path (NULL: the built-in defaults, the tested
+ * configuration). NULL on failure, with the message (naming the file, section, key and value) in error. */
+sw_controller* sw_create(const char* config_path, char* error, size_t error_len);
 void sw_destroy(sw_controller* c);
 int32_t sw_set_terrain(sw_controller* c, const sw_terrain* t);
 int32_t sw_walk(sw_controller* c,
@@ -131,7 +146,7 @@ int32_t sw_step(sw_controller* c, const sw_sensors* s, sw_command* out); /* call
 int32_t sw_get_telemetry(const sw_controller* c, sw_telemetry* out);
 const char* sw_status_name(int32_t status);
 
-/* ---- additions to the interface of issue 3 ---- */
+/* ---- additions (same SW_ABI_VERSION) ---- */
 /** "stand", "move_com", "unload", "swing", "load", "safe"; "unknown" otherwise. */
 const char* sw_phase_name(int32_t phase);
 /** Name of one SW_FAULT_* bit ("sensor_nonfinite", ...); "unknown" for anything else. */
@@ -144,6 +159,9 @@ int32_t sw_estop(sw_controller* c);
 int32_t sw_clear_faults(sw_controller* c);
 int32_t sw_get_counters(const sw_controller* c, sw_counters* out);
 int32_t sw_get_telemetry_ext(const sw_controller* c, sw_telemetry_ext* out);
+/** As sw_create, from the configuration's text (a YAML document; NULL or "" the defaults): a host that builds its
+ * configuration in memory writes no file. */
+sw_controller* sw_create_from_yaml(const char* config_yaml, char* error, size_t error_len);
 
 #ifdef __cplusplus
 } /* extern "C" */

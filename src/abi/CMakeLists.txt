@@ -1,8 +1,7 @@
 # steepwalk::steepwalk — the C ABI (include/steepwalk/steepwalk.h): a shared library with SONAME libsteepwalk.so.1
-# that composes the tick (safety, estimation, motion generation, whole-body control) and exports only sw_*: the
-# version script exports.map makes every other symbol (our C++, the static modules linked in) local.
-find_package(yaml-cpp REQUIRED)
-add_library(steepwalk SHARED steepwalk_abi.cpp controller.cpp abi_config.cpp)
+# that marshals the plain C types over steepwalk::tick and exports only sw_*: the version script exports.map makes
+# every other symbol (our C++, the static modules linked in) local.
+add_library(steepwalk SHARED steepwalk_abi.cpp)
 add_library(steepwalk::steepwalk ALIAS steepwalk)
 set_target_properties(steepwalk PROPERTIES
   EXPORT_NAME steepwalk OUTPUT_NAME steepwalk
@@ -11,8 +10,7 @@ set_target_properties(steepwalk PROPERTIES
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/exports.map)
 target_include_directories(steepwalk PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:include>)
-target_link_libraries(steepwalk PRIVATE steepwalk::base steepwalk::gait steepwalk::control steepwalk::estimation steepwalk::safety
-                                        steepwalk::model steepwalk::qp yaml-cpp)
+target_link_libraries(steepwalk PRIVATE steepwalk::tick)
 target_link_options(steepwalk PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
 # Every symbol resolved at link time, except under clang's sanitizers: clang links the ASan/UBSan runtimes into
 # executables only, so a sanitized shared library leaves them undefined for the executable to provide.

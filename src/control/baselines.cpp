@@ -8,29 +8,13 @@
 
 namespace steepwalk::control {
 
-const char* variant_name(ControllerVariant v) noexcept {
-  switch (v) {
-    case ControllerVariant::kWbc:
-      return "wbc";
-    case ControllerVariant::kHighGainPd:
-      return "high_gain_pd";
-    case ControllerVariant::kFlatNormals:
-      return "flat_normals";
-    case ControllerVariant::kGravityCompensation:
-      return "gravity_compensation";
-  }
-  return "unknown";
-}
+const char* variant_name(ControllerVariant v) noexcept { return base::name_of(base::names(kVariantNames), v); }
 
 bool parse_variant(std::string_view name, ControllerVariant& v) noexcept {
-  for (ControllerVariant c : {ControllerVariant::kWbc, ControllerVariant::kHighGainPd, ControllerVariant::kFlatNormals,
-                              ControllerVariant::kGravityCompensation}) {
-    if (name == variant_name(c)) {
-      v = c;
-      return true;
-    }
-  }
-  return false;
+  const ControllerVariant* found = base::value_of(base::names(kVariantNames), name);
+  if (found == nullptr) return false;
+  v = *found;
+  return true;
 }
 
 JointVector floating_base_gravity_compensation(const model::HyqModel& model, const JointVector& q, const Mat3& R_WB,
@@ -46,7 +30,8 @@ JointVector floating_base_gravity_compensation(const model::HyqModel& model, con
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::size_t u = static_cast<std::size_t>(leg);
     if (!stance[u]) continue;
-    Jc.block<3, model::kNumDofs>(3 * leg, 0) = model.contact_jacobian(static_cast<model::Leg>(leg), q, R_WB, normal_W[u]);
+    Jc.block<3, model::kNumDofs>(3 * leg, 0) =
+        model.contact_jacobian(static_cast<model::Leg>(leg), q, R_WB, normal_W[u]);
     rows += 3;
   }
   if (rows == 0) return g.tail<kNumJoints>();

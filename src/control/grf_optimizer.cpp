@@ -20,7 +20,7 @@ Mat3 skew(const Vec3& v) noexcept {
   return S;
 }
 
-qp::Settings qp_settings(const ControllerConfig& c) {
+qp::Settings qp_settings(const GrfSettings& c) {
   qp::Settings s;
   s.kkt_tolerance = c.qp_kkt_tolerance;
   s.max_iterations = c.qp_max_iterations;
@@ -101,9 +101,24 @@ Vec3 project_to_contact_set(const GrfContact& c, const Vec3& t1_W, const Vec3& t
   return fn * c.normal_W + ft1 * t1_W + ft2 * t2_W;
 }
 
-GrfOptimizer::GrfOptimizer(const ControllerConfig& config) : config_(config) {
-  config_.validate();
-  const qp::Settings s = qp_settings(config_);
+GrfSettings GrfSettings::from(const ControllerConfig& c) noexcept {
+  GrfSettings s;
+  s.wrench_weights = c.wrench_weights;
+  s.alpha = c.alpha;
+  s.regularization = c.regularization;
+  s.torque_weights = c.torque_weights;
+  s.normal_alignment_kt1 = c.normal_alignment_kt1;
+  s.normal_alignment_kt2 = c.normal_alignment_kt2;
+  s.friction_pyramid = c.friction_pyramid;
+  s.walk_tangent_weight = c.walk_tangent_weight;
+  s.torque_limit_constraints = c.torque_limit_constraints;
+  s.qp_kkt_tolerance = c.qp_kkt_tolerance;
+  s.qp_max_iterations = c.qp_max_iterations;
+  return s;
+}
+
+GrfOptimizer::GrfOptimizer(const GrfSettings& settings) : settings_(settings) {
+  const qp::Settings s = qp_settings(settings_);
   solver4_ = std::make_unique<qp::GrfSolver4>(12, 20, s);
   solver3_ = std::make_unique<qp::GrfSolver3>(9, 15, s);
   dense_ = std::make_unique<qp::DenseSolver>(kMaxVariables, kMaxRows, s);
@@ -135,7 +150,7 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
   const int c = std::clamp(scene.num_contacts, 0, kMaxContacts);
   n_ = 3 * c;
   m_ = kRowsPerContact * c;
-  m_full_ = config_.torque_limit_constraints ? (kRowsPerContact + kTorqueRowsPerContact) * c : m_;
+  m_full_ = settings_.torque_limit_constraints ? (kRowsPerContact + kTorqueRowsPerContact) * c : m_;
 
   // Eq. 5: A = [I … I; [p_com,1×] … [p_com,c×]], p_com,i from the CoM to the contact point (W).
   A_.resize(6, n_);
@@ -152,18 +167,18 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
     Vec3& t1 = t1_[ui];
     Vec3& t2 = t2_[ui];
     contact_tangents(k.normal_W, scene.walk_direction_W, t1, t2);
-    const double mu = pyramid_mu(k.mu, config_.friction_pyramid);
+    const double mu = pyramid_mu(k.mu, settings_.friction_pyramid);
     mu_eff_[ui] = mu;
 
     // Regulariser W of eq. 6, block-diagonal in the contacts.
     auto Wi = W_.block<3, 3>(3 * i, 3 * i);
-    switch (config_.regularization) {
+    switch (settings_.regularization) {
       case Regularization::kForceNorm:
         Wi.setIdentity();
         break;
       case Regularization::kTorqueMin:
         // Sec. 5.3: W = J_c Sᵀ W_τ S J_cᵀ; leg i's joint columns of J_c are jacobian_W, so the block is J W_τ Jᵀ.
-        Wi.noalias() = k.jacobian_W * config_.torque_weights.asDiagonal() * k.jacobian_W.transpose();
+        Wi.noalias() = k.jacobian_W * settings_.torque_weights.asDiagonal() * k.jacobian_W.transpose();
         break;
       case Regularization::kNormalAlignment: {
         // Eq. 16: T W_n Tᵀ with T = [t₁ t₂ n], W_n = diag(K_t1, K_t2, 1).
@@ -171,7 +186,7 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
         T.col(0) = t1;
         T.col(1) = t2;
         T.col(2) = k.normal_W;
-        const Vec3 wn(config_.normal_alignment_kt1, config_.normal_alignment_kt2, 1.0);
+        const Vec3 wn(settings_.normal_alignment_kt1, settings_.normal_alignment_kt2, 1.0);
         Wi.noalias() = T * wn.asDiagonal() * T.transpose();
         break;
       }
@@ -180,12 +195,12 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
     // Soft penalty on the along-walk friction component (config.hpp, walk_tangent_weight): keeps the force off
     // the pyramid's corners when the wrench leaves it the freedom. Only with the torque rows: without them W is the
     // only torque protection (Sec. 5.3) and stays as the paper has it.
-    if (config_.walk_tangent_weight > 0.0 && config_.torque_limit_constraints)
-      Wi.noalias() += config_.walk_tangent_weight * (t1 * t1.transpose());
+    if (settings_.walk_tangent_weight > 0.0 && settings_.torque_limit_constraints)
+      Wi.noalias() += settings_.walk_tangent_weight * (t1 * t1.transpose());
 
     // Eq. 7–8 in the row layout of shared/qp/grf-groove-dev.qp: the ≥ 0 rows of eq. 8 negated to ≤ 0.
     const int r = kRowsPerContact * i;
-    const std::array<Vec3, kPyramidRows> rows = pyramid_rows(k.normal_W, t1, t2, mu, config_.friction_pyramid);
+    const std::array<Vec3, kPyramidRows> rows = pyramid_rows(k.normal_W, t1, t2, mu, settings_.friction_pyramid);
     for (int j = 0; j < kPyramidRows; ++j) C_.block<1, 3>(r + j, 3 * i) = rows[static_cast<std::size_t>(j)].transpose();
     C_.block<1, 3>(r + 4, 3 * i) = k.normal_W.transpose();
     for (int j = 0; j < kPyramidRows; ++j) {
@@ -195,7 +210,7 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
     lo_[r + 4] = k.f_min_N;
     hi_[r + 4] = k.f_max_N;
 
-    if (config_.torque_limit_constraints) {
+    if (settings_.torque_limit_constraints) {
       // −τ_max ≤ τ_i = τ_offset − J_iᵀ f_i ≤ τ_max (eq. 9 per leg), after all friction rows.
       const int rt = m_ + kTorqueRowsPerContact * i;
       C_.block<3, 3>(rt, 3 * i) = -k.jacobian_W.transpose();
@@ -205,10 +220,10 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
   }
 
   // Eq. 6 expanded: H = 2(AᵀS_wA + αW), g = −2AᵀS_w b (the constant bᵀS_w b is dropped).
-  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxVariables> SA = config_.wrench_weights.asDiagonal() * A_;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxVariables> SA = settings_.wrench_weights.asDiagonal() * A_;
   H_.resize(n_, n_);
   H_.noalias() = 2.0 * A_.transpose().lazyProduct(SA);
-  H_.noalias() += (2.0 * config_.alpha) * W_;
+  H_.noalias() += (2.0 * settings_.alpha) * W_;
   // Symmetrise exactly: the solver checks symmetry and the products above are symmetric only up to rounding.
   for (int a = 0; a < n_; ++a)
     for (int bcol = a + 1; bcol < n_; ++bcol) {
@@ -243,7 +258,7 @@ const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noe
   int iterations = 0;
   // While the torque rows bound on the previous tick (same contacts), go straight to the full problem on the dense
   // solver, warm-started from its own active set; the 5c-row fast path resumes once no torque row is active.
-  if (config_.torque_limit_constraints && warm_start && torque_rows_active_) {
+  if (settings_.torque_limit_constraints && warm_start && torque_rows_active_) {
     r = &dense_->solve(problem_with_torque_rows(), true);
     x_ = dense_->x();
     iterations += r->iterations;
@@ -266,7 +281,7 @@ const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noe
     }
     iterations += r->iterations;
 
-    if (config_.torque_limit_constraints && r->status == qp::Status::kSolved) {
+    if (settings_.torque_limit_constraints && r->status == qp::Status::kSolved) {
       // Stage 2 only if a limit is violated: the relaxation's optimum is then not feasible for the full problem.
       bool violated = false;
       for (int i = 0; i < scene.num_contacts && !violated; ++i) {
@@ -303,8 +318,8 @@ const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noe
   result_.wrench_residual = (result_.wrench_achieved - scene.b).norm();
   for (int i = 0; i < scene.num_contacts; ++i) {
     const std::size_t ui = static_cast<std::size_t>(i);
-    result_.cone_margin_N[ui] =
-        contact_margin(scene.contacts[ui], t1_[ui], t2_[ui], mu_eff_[ui], result_.force_W[ui], config_.friction_pyramid);
+    result_.cone_margin_N[ui] = contact_margin(scene.contacts[ui], t1_[ui], t2_[ui], mu_eff_[ui], result_.force_W[ui],
+                                               settings_.friction_pyramid);
   }
   return result_;
 }

@@ -41,12 +41,12 @@ const char* tick_status_name(TickStatus s) noexcept {
 }
 
 WholeBodyController::WholeBodyController(const ControllerConfig& config, const model::HyqModel& model)
-    : config_(config), model_(model), grf_(config) {
-  config_.validate();
-  mass_ = model_.total_mass();
-  const JointVector& q0 = model_.parameters().default_pose;
-  com_offset_B_ = config_.com_offset_B.value_or(model_.com(q0));
-  inertia_B_ = config_.inertia_B.value_or(model_.composite_inertia(q0));
+    : config_(config),
+      model_(model),
+      mass_(model.total_mass()),
+      com_offset_B_(config.com_offset_B.value_or(model.com(model.parameters().default_pose))),
+      inertia_B_(config.inertia_B.value_or(model.composite_inertia(model.parameters().default_pose))),
+      grf_(config) {
   reset();
 }
 

@@ -66,7 +66,6 @@ void EstimatorConfig::validate() const {
 }
 
 StateEstimator::StateEstimator(const EstimatorConfig& cfg, const model::HyqModel& model) : cfg_(cfg), model_(model) {
-  cfg_.validate();
   filter_.normal_W.fill(Vec3::UnitZ());
 }
 

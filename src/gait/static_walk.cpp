@@ -66,27 +66,44 @@ void GaitConfig::validate() const {
   base::require_in(who, "target_move_fraction", target_move_fraction, Range::open_closed(0.0, 1.0));
   base::require_in(who, "target_max_moves", target_max_moves, 0, 1000);
   base::require_in(who, "reach_margin_m", reach_margin_m, Range::closed(0.0, 0.2));
+  for (std::size_t i = 0; i < gait_sequence.size(); ++i) {
+    const std::string key = base::indexed("gait_sequence", static_cast<int>(i));
+    if (!base::is_named(base::names(model::kLegNames), gait_sequence[i]))
+      base::fail_range(who, key, base::format_number(static_cast<int>(gait_sequence[i])), "one of LF, RF, LH, RH");
+    for (std::size_t j = 0; j < i; ++j)
+      if (gait_sequence[j] == gait_sequence[i])
+        base::fail_range(who, key, model::leg_name(gait_sequence[i]),
+                         "a permutation of LF, RF, LH, RH (repeats " +
+                             base::indexed("gait_sequence", static_cast<int>(j)) + ")");
+  }
+  base::require_in(who, "step_length_offset_m", step_length_offset_m, Range::closed(0.0, 1.0));
+  base::require_in(who, "step_height_m", step_height_m, Range::open_closed(0.0, 1.0));
+  base::require_in(who, "stability_margin_m", stability_margin_m, Range::closed(0.0, 1.0));
+  base::require_in(who, "t_move_com_s", t_move_com_s, base::kPositive);
+  base::require_in(who, "t_load_s", t_load_s, base::kPositive);
+  base::require_in(who, "t_swing_s", t_swing_s, base::kPositive);
+  base::require_in(who, "height_m", height_m, Range::open_closed(0.0, 2.0));
 }
 
 namespace {
 // The 3-foot check needs feasibility, not the controller's trade-off: a force-norm regulariser with a tiny weight
 // makes the least-squares residual ≈ 0 whenever the wrench can be produced.
-control::ControllerConfig check_config(const control::ControllerConfig& cc, const GaitConfig& gc) {
-  cc.validate();
-  gc.validate();
-  control::ControllerConfig c = cc;
-  c.regularization = control::Regularization::kForceNorm;
-  c.alpha = 1e-6;
-  c.torque_limit_constraints = false;
-  return c;
+control::GrfSettings check_settings(const control::ControllerConfig& cc) noexcept {
+  control::GrfSettings s = control::GrfSettings::from(cc);
+  s.regularization = control::Regularization::kForceNorm;
+  s.alpha = 1e-6;
+  s.torque_limit_constraints = false;
+  return s;
 }
 }  // namespace
 
 StaticWalk::StaticWalk(const control::ControllerConfig& cc, const GaitConfig& gc, const model::HyqModel& m)
-    : cc_(cc), gc_(gc), model_(m), check_qp_(check_config(cc, gc)) {
-  mass_ = model_.total_mass();
-  f_max_default_ = cc_.f_max_mass_multiple * mass_;
-}
+    : cc_(cc),
+      gc_(gc),
+      model_(m),
+      mass_(m.total_mass()),
+      f_max_default_(cc.f_max_mass_multiple * m.total_mass()),
+      check_qp_(check_settings(cc)) {}
 
 Vec3 StaticWalk::contact_point_W(const GaitInput& in, int leg) const noexcept {
   const std::size_t u = static_cast<std::size_t>(leg);
@@ -222,7 +239,7 @@ Vec3 StaticWalk::plan_com_target(const GaitInput& in, Leg swing_leg) noexcept {
     const Vec2 e = (b - a) / std::max(best_len, 1e-12);
     Vec2 inward(-e.y(), e.x());
     if (inward.dot(opposite - a) < 0.0) inward = -inward;
-    target = 0.5 * (a + b) + cc_.stability_margin_m * inward;
+    target = 0.5 * (a + b) + gc_.stability_margin_m * inward;
     centre = region_.centroid();
     // A narrow region: walk the target towards the centroid until it is region_margin_m inside (or at it).
     for (int k = 0; k < 40 && region_.inside_margin(target) < gc_.region_margin_m; ++k)
@@ -274,7 +291,7 @@ double StaticWalk::reach_limited_height(const GaitInput& in, const Vec2& com_xy,
 }
 
 void StaticWalk::start_step(const GaitInput& in) noexcept {
-  leg_ = static_cast<int>(cc_.gait_sequence[static_cast<std::size_t>(sequence_index_)]);
+  leg_ = static_cast<int>(gc_.gait_sequence[static_cast<std::size_t>(sequence_index_)]);
   const double t = in.time_s;
   Vec3 p, v, a;
   com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
@@ -283,7 +300,7 @@ void StaticWalk::start_step(const GaitInput& in) noexcept {
   // lower it if a stance leg (all four: the swing leg still carries load until the unload) would lose its margin.
   com_target_W_.z() = reach_limited_height(in, com_target_W_.head<2>(), p.z(), -1);
   // Sec. 3.1: minimum-jerk spline from the current desired CoM (continuous reference) to the target.
-  com_spline_.set(p, v, a, com_target_W_, Vec3::Zero(), Vec3::Zero(), cc_.t_move_com_s);
+  com_spline_.set(p, v, a, com_target_W_, Vec3::Zero(), Vec3::Zero(), gc_.t_move_com_s);
   com_spline_start_s_ = t;
   phase_ = Phase::kMoveCom;
   phase_start_s_ = t;
@@ -360,15 +377,15 @@ void StaticWalk::start_swing(const GaitInput& in) noexcept {
   // and both readings agree.
   Vec3 below_hip_W = hip_W;
   if (std::abs(n.z()) > 1e-3) below_hip_W -= ((hip_W - p0).dot(n) / n.z()) * Vec3::UnitZ();
-  const Vec3 p1 = p0 + ((below_hip_W - p0).dot(fwd) + cc_.step_length_offset_m) * fwd;
+  const Vec3 p1 = p0 + ((below_hip_W - p0).dot(fwd) + gc_.step_length_offset_m) * fwd;
   swing_start_W_ = p0;
   swing_target_W_ = p1;
   swing_ref_W_ = p0;
 
   // Knots: lift-off (clearance right above p0), via point (stepH, halfway), pre-touchdown (above p1), touchdown.
-  const double T = cc_.t_swing_s;
+  const double T = gc_.t_swing_s;
   swing_knot_s_ = {0.0, gc_.liftoff_fraction * T, gc_.apex_fraction * T, gc_.approach_fraction * T, T};
-  const std::array<Vec3, 5> K{p0, p0 + gc_.liftoff_clearance_m * n, 0.5 * (p0 + p1) + cc_.step_height_m * n,
+  const std::array<Vec3, 5> K{p0, p0 + gc_.liftoff_clearance_m * n, 0.5 * (p0 + p1) + gc_.step_height_m * n,
                               p1 + gc_.approach_height_m * n, p1};
   std::array<Vec3, 5> V{};
   V[0].setZero();
@@ -392,7 +409,7 @@ void StaticWalk::start_load(const GaitInput& in, double f_max_start) noexcept {
   // with load_from_touchdown_force (docs/gait.md).
   f_pin_N_ = swing_done_ ? f_start_N_ : 0.0;
   f_min_[u] = f_pin_N_;
-  load_duration_s_ = cc_.t_load_s;
+  load_duration_s_ = gc_.t_load_s;
   qd_swing_ref_.segment<3>(3 * leg_).setZero();
   qdd_swing_ref_.segment<3>(3 * leg_).setZero();
   const double t = in.time_s;
@@ -405,7 +422,7 @@ void StaticWalk::start_load(const GaitInput& in, double f_max_start) noexcept {
     com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
     // h_d is measured at the CoM along gravity (eq. 12); on a slope under a level base it is capped so that every
     // stance leg keeps its reach margin (the hind legs uphill would otherwise end at the edge of their workspace).
-    const Vec3 target(p.x(), p.y(), reach_limited_height(in, p.head<2>(), z_feet + cc_.height_m, -1));
+    const Vec3 target(p.x(), p.y(), reach_limited_height(in, p.head<2>(), z_feet + gc_.height_m, -1));
     com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), load_duration_s_);
     com_spline_start_s_ = t;
   }
@@ -426,7 +443,7 @@ void StaticWalk::enter_stand(const GaitInput& in) noexcept {
     target.z() = reach_limited_height(in, target.head<2>(), p.z(), -1);  // every stance leg keeps its margin
   }
   // From the current desired state (it may be moving, e.g. a halted move-CoM) to rest at the target.
-  com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), cc_.t_move_com_s);
+  com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), gc_.t_move_com_s);
   com_spline_start_s_ = t;
   com_target_W_ = target;
   phase_ = Phase::kStand;
@@ -473,19 +490,19 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
     case Phase::kMoveCom:
       if (halt_) {
         enter_stand(in);
-      } else if (tau >= cc_.t_move_com_s) {
+      } else if (tau >= gc_.t_move_com_s) {
         start_unload(in);
       }
       break;
     case Phase::kUnload: {
       // Sec. 3.2: f_max spline from the current normal force to 0; f_min follows to 0.
-      const double s = min_jerk(tau / cc_.t_load_s);
+      const double s = min_jerk(tau / gc_.t_load_s);
       f_max_[u] = std::max(0.0, f_start_N_ * (1.0 - s));
       f_min_[u] = std::max(0.0, std::min(cc_.f_min_N, f_max_[u]) * (1.0 - s));
       if (halt_) {
         start_load(in, f_max_[u]);  // reload from where the bound is; the leg never lifts
         swing_done_ = false;
-      } else if (tau >= cc_.t_load_s) {
+      } else if (tau >= gc_.t_load_s) {
         start_swing(in);
         swing_done_ = true;
       }
@@ -495,7 +512,7 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
       if (leg_held_) break;
       const double n_force = in.normal_force_N[u];
       const bool touch = std::isfinite(n_force) && n_force > gc_.touchdown_force_N;
-      const double T = cc_.t_swing_s;
+      const double T = gc_.t_swing_s;
       if (!searching_) {
         // Sec. 3.3: during the downward motion a contact ends the swing early.
         if (touch && tau >= gc_.apex_fraction * T) {

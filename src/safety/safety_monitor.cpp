@@ -77,7 +77,6 @@ void SafetyConfig::validate() const {
 }
 
 SafetyMonitor::SafetyMonitor(const SafetyConfig& config, const model::HyqModel& model) : config_(config) {
-  config_.validate();
   for (const model::Leg leg : model::kAllLegs) {
     const model::Vec3 lo = model.joint_lower(leg);
     const model::Vec3 hi = model.joint_upper(leg);

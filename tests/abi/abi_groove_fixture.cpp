@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const WholeBodyController wbc;
-    const ControlInput in = test::groove_input(wbc, 50.0 * std::numbers::pi / 180.0);
+    const WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
+    const ControlInput in = control::test::groove_input(wbc, 50.0 * std::numbers::pi / 180.0);
     std::FILE* f = std::fopen(argv[1], "w");
     if (f == nullptr) throw std::runtime_error(std::string("cannot write ") + argv[1]);
     std::fprintf(f, "%.17g %.17g\n", wbc.mass_kg(), 0.5);

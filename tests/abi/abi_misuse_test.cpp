@@ -46,7 +46,7 @@ void check_written(const sw_command& c, int32_t status) {
 
 // The groove stand of the model (tests/control), as sensor frames with the previous command as measured torque.
 struct Robot {
-  control::WholeBodyController wbc;
+  control::WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   control::ControlInput stand = control::test::groove_input(wbc, kTheta);
   sw_sensors s{};
   double t = 0.0;
@@ -306,6 +306,27 @@ BOOST_AUTO_TEST_CASE(configuration_errors_name_what_is_wrong) {
   BOOST_TEST(c != nullptr, error);
   BOOST_TEST(std::string(error).empty());
   sw_destroy(c);
+}
+
+// sw_create_from_yaml: the same configuration from a string, no file; NULL and "" are the defaults.
+BOOST_AUTO_TEST_CASE(create_from_yaml_text) {
+  char error[512];
+  sw_controller* c = sw_create_from_yaml("variant: high_gain_pd\nestimator:\n  contact_on_N: 70\n", error, sizeof error);
+  BOOST_TEST(c != nullptr, error);
+  BOOST_TEST(std::string(error).empty());
+  sw_destroy(c);
+  for (const char* text : {static_cast<const char*>(nullptr), ""}) {
+    c = sw_create_from_yaml(text, error, sizeof error);
+    BOOST_TEST(c != nullptr, error);
+    sw_destroy(c);
+  }
+  BOOST_TEST(sw_create_from_yaml("controller:\n  alpha: 0\n", error, sizeof error) == nullptr);
+  BOOST_TEST(std::string(error) == "configuration: controller.alpha = 0 is out of range; allowed: (0, inf)");
+  BOOST_TEST(sw_create_from_yaml("controller: {mu: [0.5", error, sizeof error) == nullptr);
+  BOOST_TEST(std::string(error).find("YAML syntax error") != std::string::npos);
+  BOOST_TEST(sw_create_from_yaml("controller:\n  t_load_s: 2\n", nullptr, 0) == nullptr);  // NULL buffer is fine
+  // The ABI version the header names is the library's (SW-ABI-031).
+  BOOST_TEST(sw_abi_version() == SW_ABI_VERSION);
 }
 
 // The `model` section: which actuator torque limits the controller's own model assumes (urdf, lever, none).

@@ -50,7 +50,7 @@ steepwalk_add_test(control_swing
 # static analysis of the 3-foot stances at a believed 68° (spec/drafts/walk4.yaml).
 steepwalk_add_test(control_normal_error
   SOURCES control_normal_error_test.cpp
-  LIBS steepwalk::control steepwalk_testing
+  LIBS steepwalk::control steepwalk::gait steepwalk_testing
   REQS SW-CTRL-120 SW-CTRL-121 SW-CTRL-122
   LABELS control unit
   TIMEOUT 120)

@@ -46,7 +46,7 @@ double equilibrium_residual(const model::HyqModel& m, const ControlInput& in, co
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(gravity_compensation_is_a_static_equilibrium_with_minimum_norm) {
-  const WholeBodyController wbc;
+  const WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   const model::HyqModel& m = wbc.model();
   for (const bool groove : {false, true}) {
     for (int swing = -1; swing < 4; ++swing) {
@@ -76,7 +76,7 @@ BOOST_AUTO_TEST_CASE(gravity_compensation_is_a_static_equilibrium_with_minimum_n
 }
 
 BOOST_AUTO_TEST_CASE(pd_baselines_apply_their_laws) {
-  WholeBodyController wbc;
+  WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   ControlInput in = groove_input(wbc, kTheta);
   in.desired.com_W += Vec3(0.01, -0.02, 0.005);  // references away from q, so the PD terms are non-zero
   in.qd.setConstant(0.1);
@@ -122,7 +122,7 @@ BOOST_AUTO_TEST_CASE(variant_names_round_trip) {
 }
 
 BOOST_AUTO_TEST_CASE(baselines_do_not_allocate) {
-  WholeBodyController wbc;
+  WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   const ControlInput in = groove_input(wbc, kTheta);
   ControlOutput out;
   wbc.compute(in, out);

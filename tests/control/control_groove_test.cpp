@@ -44,7 +44,7 @@ BOOST_AUTO_TEST_CASE(groove_forces_carry_the_weight_inside_the_cones) {
        {FrictionPyramid::kCircumscribed, FrictionPyramid::kInscribed, FrictionPyramid::kDiamond}) {
     ControllerConfig cfg;  // μ = 0.5, Table 1
     cfg.friction_pyramid = pyr;
-    WholeBodyController wbc(cfg);
+    WholeBodyController wbc(cfg, steepwalk::test::hyq());
     const ControlInput in = groove_input(wbc, kTheta);
     for (Leg l : kAllLegs)  // the scene: every contact point on its wall
       BOOST_TEST(std::abs(in.normal_W[static_cast<std::size_t>(l)].dot(contact_point_W(wbc, in, l))) < 1e-9);
@@ -82,7 +82,7 @@ BOOST_AUTO_TEST_CASE(groove_forces_carry_the_weight_inside_the_cones) {
 
 BOOST_AUTO_TEST_CASE(perturbed_base_gets_a_restoring_wrench) {
   ControllerConfig cfg;
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   const ControlInput nominal = groove_input(wbc, kTheta);
   for (int axis = 0; axis < 3; ++axis) {
     ControlInput in = nominal;
@@ -106,7 +106,7 @@ BOOST_AUTO_TEST_CASE(force_norm_builds_the_stated_problem) {
   cfg.regularization = Regularization::kForceNorm;
   cfg.walk_tangent_weight = 0.0;                          // W = I exactly
   cfg.friction_pyramid = FrictionPyramid::kCircumscribed;  // eq. 8 as printed (the diamond is checked below)
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   const ControlInput in = groove_input(wbc, kTheta);
   ControlOutput out;
   wbc.compute(in, out);
@@ -141,7 +141,7 @@ BOOST_AUTO_TEST_CASE(force_norm_builds_the_stated_problem) {
 BOOST_AUTO_TEST_CASE(diamond_pyramid_builds_its_rows_and_keeps_forces_in_the_round_cone) {
   ControllerConfig cfg;
   cfg.friction_pyramid = FrictionPyramid::kDiamond;
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   const ControlInput in = groove_input(wbc, kTheta);
   ControlOutput out;
   wbc.compute(in, out);
@@ -175,7 +175,7 @@ BOOST_AUTO_TEST_CASE(torque_minimisation_reduces_weighted_torques) {
   fnorm.regularization = Regularization::kForceNorm;
   tmin.walk_tangent_weight = fnorm.walk_tangent_weight = 0.0;  // the regularisers of Sec. 5.3 alone
   for (const bool groove : {false, true}) {
-    WholeBodyController wa(tmin), wb(fnorm);
+    WholeBodyController wa(tmin, steepwalk::test::hyq()), wb(fnorm, steepwalk::test::hyq());
     const ControlInput in = groove ? groove_input(wa, kTheta) : wa.standing_input();
     ControlOutput a, b;
     wa.compute(in, a);
@@ -200,7 +200,7 @@ BOOST_AUTO_TEST_CASE(normal_alignment_brings_forces_towards_the_normals) {
   fnorm.regularization = Regularization::kForceNorm;
   align.walk_tangent_weight = fnorm.walk_tangent_weight = 0.0;  // eq. 16 and W = I alone
   // Desired lateral acceleration so that the scene is not symmetric and tangential forces matter.
-  WholeBodyController wa(align), wf(fnorm);
+  WholeBodyController wa(align, steepwalk::test::hyq()), wf(fnorm, steepwalk::test::hyq());
   ControlInput in = groove_input(wa, kTheta);
   in.desired.com_acc_W = Vec3(0.5, 0.3, 0.0);
   ControlOutput oa, of;
@@ -244,7 +244,7 @@ BOOST_AUTO_TEST_CASE(normal_alignment_brings_forces_towards_the_normals) {
 
 // Informational only (the benchmark with its budget is bench/, later): the tick's wall time on the groove scene.
 BOOST_AUTO_TEST_CASE(tick_time_is_reported) {
-  WholeBodyController wbc;
+  WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   ControlInput in = groove_input(wbc, kTheta);
   ControlOutput out;
   std::vector<double> us(2000);

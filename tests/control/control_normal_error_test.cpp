@@ -17,6 +17,7 @@
 #include "control_test_support.hpp"
 
 #include <steepwalk/control/whole_body_controller.hpp>
+#include <steepwalk/gait/static_walk.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -107,7 +108,7 @@ BOOST_AUTO_TEST_CASE(diamond_pyramid_keeps_forces_inside_the_true_cone) {
       ControllerConfig cfg;
       cfg.friction_pyramid = pyr;
       cfg.torque_limit_constraints = false;  // the cone geometry alone
-      WholeBodyController wbc(cfg);
+      WholeBodyController wbc(cfg, steepwalk::test::hyq());
       const ControlInput in = believed_input(wbc, delta_deg * kDeg);
       GrfOptimizer opt(cfg);
       double worst_true = 0.0, worst_believed = 0.0;
@@ -150,7 +151,7 @@ BOOST_AUTO_TEST_CASE(three_foot_stance_torque_need_grows_with_the_believed_wall_
     ControllerConfig cfg;
     cfg.torque_limit_constraints = true;
     cfg.friction_pyramid = pyr;
-    WholeBodyController wbc(cfg);
+    WholeBodyController wbc(cfg, steepwalk::test::hyq());
     GrfOptimizer opt(cfg);
     // Forces that hold the robot: residual within 1 % of the weight (the controller's fault threshold is 5 %).
     const double threshold = 0.01 * wbc.mass_kg() * 9.81;
@@ -208,7 +209,7 @@ BOOST_AUTO_TEST_CASE(three_foot_stance_torque_need_grows_with_the_believed_wall_
         const Vec3 along = Vec3(p1.x() - p0.x(), p1.y() - p0.y(), 0.0).normalized();
         Vec3 inward = Vec3(-along.y(), along.x(), 0.0);
         if (inward.dot(opp - mid) < 0.0) inward = -inward;
-        Vec3 target = mid + cfg.stability_margin_m * inward;
+        Vec3 target = mid + steepwalk::gait::GaitConfig{}.stability_margin_m * inward;
         target.z() = com_z;
         const double at_target = need(target);
         BOOST_TEST_MESSAGE("believed " << 50.0 + delta_deg << " deg, " << leg_name(swing) << " swinging: needs " << best
@@ -259,7 +260,7 @@ BOOST_AUTO_TEST_CASE(walk_tangent_weight_penalises_the_along_walk_friction) {
   ControllerConfig cost_only;                // the same κ without the rows: W stays the paper's
   cost_only.regularization = Regularization::kForceNorm;
   cost_only.walk_tangent_weight = 0.5;
-  WholeBodyController wbc(base);
+  WholeBodyController wbc(base, steepwalk::test::hyq());
   const ControlInput in = believed_input(wbc, -18.0 * kDeg);
   {
     GrfOptimizer a(base), b(weighted), d(cost_only);

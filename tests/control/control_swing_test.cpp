@@ -11,6 +11,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "alloc_guard.hpp"
+#include "hyq.hpp"
 
 #include <steepwalk/control/swing_leg.hpp>
 #include <steepwalk/control/whole_body_controller.hpp>
@@ -122,7 +123,7 @@ BOOST_AUTO_TEST_CASE(swing_laws_through_the_controller) {
       cfg.swing_feedforward = ff;
       cfg.swing_bandwidth_rad_s = 30.0;
       cfg.swing_damping_ratio = 0.8;
-      WholeBodyController wbc(cfg);
+      WholeBodyController wbc(cfg, steepwalk::test::hyq());
       ControlInput in = wbc.standing_input();
       in.stance = {true, true, true, false};  // RH swings
       const int rh = 9;
@@ -184,7 +185,7 @@ BOOST_AUTO_TEST_CASE(stance_entry_starts_at_the_foot) {
     ControllerConfig cfg;
     cfg.stance_entry_blend_s = blend;
     cfg.torque_slew_limit_Nm_per_s = std::numeric_limits<double>::infinity();
-    WholeBodyController wbc(cfg);
+    WholeBodyController wbc(cfg, steepwalk::test::hyq());
     ControlInput in = wbc.standing_input();
     ControlOutput out;
     in.stance = {true, true, true, false};
@@ -226,32 +227,27 @@ BOOST_AUTO_TEST_CASE(swing_law_allocates_nothing) {
   BOOST_TEST(sum.allFinite());
 }
 
-// Configuration: the new keys parse, and bad values are rejected naming the key.
+// Configuration: bad values of the swing keys are rejected naming the key (their YAML spelling: tick_config).
 BOOST_AUTO_TEST_CASE(swing_configuration_keys) {
-  const ControllerConfig c = ControllerConfig::from_yaml_string(
-      "swing_gains: joint_pd\nswing_bandwidth_rad_s: 30\nswing_damping_ratio: 0.7\nswing_feedforward: false\n"
-      "stance_entry_blend_s: 1.5\ntorque_limit_row_fraction: 0.8\n");
-  BOOST_TEST((c.swing_gains == SwingGains::kJointPd));
-  BOOST_TEST(c.swing_bandwidth_rad_s == 30.0);
-  BOOST_TEST(c.swing_damping_ratio == 0.7);
-  BOOST_TEST(!c.swing_feedforward);
-  BOOST_TEST(c.stance_entry_blend_s == 1.5);
-  BOOST_TEST(c.torque_limit_row_fraction == 0.8);
   BOOST_TEST(std::string(swing_gains_name(SwingGains::kInertiaScaled)) == "inertia_scaled");
-  for (const auto& [yaml, key] : std::vector<std::pair<std::string, std::string>>{
-           {"swing_gains: stiff", "swing_gains"},
-           {"swing_bandwidth_rad_s: 0", "swing_bandwidth_rad_s"},
-           {"swing_bandwidth_rad_s: 500", "swing_bandwidth_rad_s"},
-           {"swing_damping_ratio: 0.01", "swing_damping_ratio"},
-           {"stance_entry_blend_s: -1", "stance_entry_blend_s"},
-           {"torque_limit_row_fraction: 0", "torque_limit_row_fraction"},
-           {"torque_limit_row_fraction: 1.2", "torque_limit_row_fraction"}}) {
+  BOOST_TEST(std::string(swing_gains_name(SwingGains::kJointPd)) == "joint_pd");
+  using Set = void (*)(ControllerConfig&);
+  for (const auto& [set, key] : std::vector<std::pair<Set, std::string>>{
+           {[](ControllerConfig& c) { c.swing_gains = static_cast<SwingGains>(5); }, "swing_gains"},
+           {[](ControllerConfig& c) { c.swing_bandwidth_rad_s = 0.0; }, "swing_bandwidth_rad_s"},
+           {[](ControllerConfig& c) { c.swing_bandwidth_rad_s = 500.0; }, "swing_bandwidth_rad_s"},
+           {[](ControllerConfig& c) { c.swing_damping_ratio = 0.01; }, "swing_damping_ratio"},
+           {[](ControllerConfig& c) { c.stance_entry_blend_s = -1.0; }, "stance_entry_blend_s"},
+           {[](ControllerConfig& c) { c.torque_limit_row_fraction = 0.0; }, "torque_limit_row_fraction"},
+           {[](ControllerConfig& c) { c.torque_limit_row_fraction = 1.2; }, "torque_limit_row_fraction"}}) {
+    ControllerConfig c;
+    set(c);
     std::string message;
     try {
-      (void)ControllerConfig::from_yaml_string(yaml);
+      c.validate();
     } catch (const std::invalid_argument& e) {
       message = e.what();
     }
-    BOOST_TEST(message.find(key) != std::string::npos, yaml << " -> '" << message << "'");
+    BOOST_TEST(message.find(key) != std::string::npos, key << " -> '" << message << "'");
   }
 }

@@ -7,6 +7,8 @@
 #include <steepwalk/control/whole_body_controller.hpp>
 #include <steepwalk/model/hyq_model.hpp>
 
+#include "hyq.hpp"
+
 #include <rapidcheck.h>
 
 #include <Eigen/Geometry>

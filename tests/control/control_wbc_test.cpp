@@ -100,7 +100,7 @@ BOOST_AUTO_TEST_CASE(rotation_vector_is_the_inverse_of_angle_axis) {
 BOOST_AUTO_TEST_CASE(centroidal_map_uses_contact_points_relative_to_the_com) {
   ControllerConfig cfg;
   cfg.com_offset_B = Vec3(0.03, -0.01, -0.02);  // a parameter (Sec. 5.2), not the model's value
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   std::mt19937 rng(11);
   ControlInput in = perturbed(wbc, rng);
   ControlOutput out;
@@ -137,7 +137,7 @@ BOOST_AUTO_TEST_CASE(torque_map_matches_finite_differences_of_virtual_work) {
  for (const bool leg_gravity : {true, false}) {
   ControllerConfig cfg;
   cfg.stance_leg_gravity = leg_gravity;
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   const HyqModel& m = wbc.model();
   std::mt19937 rng(3);
   for (int trial = 0; trial < 10; ++trial) {
@@ -188,7 +188,7 @@ BOOST_AUTO_TEST_CASE(torque_map_matches_finite_differences_of_virtual_work) {
 // Sec. 3.1: the stance references place a world-fixed foot where it is, for any desired base pose; their rates are
 // the time derivative of the references (the corrected eq. 11).
 BOOST_AUTO_TEST_CASE(stance_references_keep_world_fixed_feet_fixed) {
-  WholeBodyController wbc;
+  WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   const HyqModel& m = wbc.model();
   ControlInput in = wbc.standing_input();
   ControlOutput out;
@@ -239,7 +239,7 @@ BOOST_AUTO_TEST_CASE(stance_pd_and_swing_impedance) {
   cfg.swing_gains = SwingGains::kJointPd;
   cfg.swing_feedforward = false;
   cfg.torque_slew_limit_Nm_per_s = std::numeric_limits<double>::infinity();
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   ControlInput in = wbc.standing_input();
   in.stance = {true, true, true, false};  // RH swings
   in.q_swing_ref = in.q;
@@ -265,7 +265,7 @@ BOOST_AUTO_TEST_CASE(output_is_clamped_and_slew_limited) {
   ControllerConfig cfg;
   cfg.torque_slew_limit_Nm_per_s = 5000.0;  // 5 N m per 1 ms tick
   cfg.swing_gains = SwingGains::kJointPd;   // K_sw = 300: the swing error below demands 600 N m
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   ControlInput in = wbc.standing_input();
   in.stance = {true, true, true, false};
   in.q_swing_ref = in.q;
@@ -295,7 +295,7 @@ BOOST_AUTO_TEST_CASE(output_is_clamped_and_slew_limited) {
 BOOST_AUTO_TEST_CASE(qp_failure_falls_back_degrades_counts_and_halts) {
   ControllerConfig cfg;
   cfg.max_fallback_ticks = 5;
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   const ControlInput good = groove_input(wbc, 50.0 * std::numbers::pi / 180.0);
   ControlOutput out;
   wbc.compute(good, out);
@@ -342,7 +342,7 @@ BOOST_AUTO_TEST_CASE(qp_failure_falls_back_degrades_counts_and_halts) {
 BOOST_AUTO_TEST_CASE(max_iterations_without_history_uses_projected_share) {
   ControllerConfig cfg;
   cfg.qp_max_iterations = 1;
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   const ControlInput in = groove_input(wbc, 50.0 * std::numbers::pi / 180.0);
   ControlOutput out;
   wbc.compute(in, out);
@@ -361,7 +361,7 @@ BOOST_AUTO_TEST_CASE(max_iterations_without_history_uses_projected_share) {
 BOOST_AUTO_TEST_CASE(large_wrench_residual_is_a_fault) {
   ControllerConfig cfg;
   cfg.wrench_residual_ticks = 3;
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   // A single 50° slope (every foot on the same wall, so no wall pushes against another) and μ = 0.05: the
   // friction pyramids cannot hold the weight. (The V-groove itself could hold it with μ = 0: its walls push
   // against each other.)
@@ -379,7 +379,7 @@ BOOST_AUTO_TEST_CASE(large_wrench_residual_is_a_fault) {
 }
 
 BOOST_AUTO_TEST_CASE(invalid_input_gives_damping_only) {
-  WholeBodyController wbc;
+  WholeBodyController wbc{steepwalk::test::default_config<steepwalk::control::ControllerConfig>(), steepwalk::test::hyq()};
   ControlInput in = wbc.standing_input();
   in.qd.setConstant(0.5);
   ControlOutput out;
@@ -421,7 +421,7 @@ BOOST_AUTO_TEST_CASE(invalid_input_gives_damping_only) {
 BOOST_AUTO_TEST_CASE(wbc_at_133_hz_with_pd_at_1_khz) {
   ControllerConfig cfg;
   cfg.wbc_rate_hz = 133.0;
-  WholeBodyController wbc(cfg);
+  WholeBodyController wbc(cfg, steepwalk::test::hyq());
   ControlInput in = wbc.standing_input();
   ControlOutput out;
   int updates = 0;
@@ -492,7 +492,8 @@ BOOST_AUTO_TEST_CASE(tick_allocates_nothing) {
     cfg.wbc_rate_hz = rows ? 133.0 : 1000.0;
     steepwalk::model::ModelParameters p = steepwalk::model::ModelParameters::hyq();
     for (auto& leg : p.legs) leg.effort_limit_Nm = Vec3(150.0, 150.0, 45.0);
-    WholeBodyController wbc(cfg, HyqModel(p));
+    const HyqModel model(p);
+    WholeBodyController wbc(cfg, model);
     const ControlInput groove = groove_input(wbc, 50.0 * std::numbers::pi / 180.0);
     std::array<ControlInput, 6> inputs{groove, groove, groove, groove, groove, groove};
     inputs[1].stance[3] = false;

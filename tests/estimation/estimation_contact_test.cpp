@@ -118,7 +118,6 @@ void expect_rejected(const se::EstimatorConfig& cfg, const std::string& key, con
     BOOST_TEST_MESSAGE(msg);
     return msg.find(key) != std::string::npos && msg.find(value) != std::string::npos;
   });
-  BOOST_CHECK_THROW(se::StateEstimator(cfg, hyq()), std::invalid_argument);
 }
 }  // namespace
 

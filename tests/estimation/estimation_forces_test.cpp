@@ -65,7 +65,8 @@ RC_BOOST_PROP(recovers_random_foot_forces_at_random_poses, ()) {
 // while the paper's plain −J⁻ᵀτ would read the leg's weight (the 63 N against 300 N foot loads).
 BOOST_AUTO_TEST_CASE(leg_weight_is_removed) {
   const HyqModel& m = hyq();
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, m);
   const Mat3 R_WB = steepwalk::model::rotation_about_axis(Vec3(1.0, 1.0, 0.0).normalized(), 0.25);
   const steepwalk::model::JointVector q = m.parameters().default_pose;
   est.reset(st::static_frame(m, 0.0, q, R_WB, st::standing_forces(m)), st::flat_normals());

@@ -174,7 +174,8 @@ Mat3 noise_rotation(std::mt19937_64& rng, double sigma) {
 WalkResult run_walk(const WalkOptions& o) {
   const HyqModel& m = hyq();
   const Walk walk(o);
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, m);
   std::mt19937_64 rng(o.seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   const double k = o.noise ? 1.0 : 0.0;

@@ -45,7 +45,8 @@ se::SensorFrame standing_frame(double t) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(tick_functions_are_noexcept) {
-  se::StateEstimator est;
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, hyq());
   const se::SensorFrame s;
   const std::array<Vec3, 4> n = st::flat_normals();
   static_assert(noexcept(est.reset(s, n)));
@@ -57,7 +58,8 @@ BOOST_AUTO_TEST_CASE(tick_functions_are_noexcept) {
 }
 
 BOOST_AUTO_TEST_CASE(reset_and_update_do_not_allocate) {
-  se::StateEstimator est(se::EstimatorConfig{}, hyq());
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, hyq());
   std::array<se::SensorFrame, 6> frames;
   for (std::size_t k = 0; k < frames.size(); ++k) frames[k] = standing_frame(1e-3 * static_cast<double>(k));
   frames[3].q[4] = kNaN;                            // rejected frame path
@@ -122,7 +124,8 @@ BOOST_AUTO_TEST_CASE(bad_time_steps_are_replaced_and_counted) {
 // always rejected (counted), and the estimator recovers: the next good frames are accepted.
 RC_BOOST_PROP(garbage_frames_never_produce_a_non_finite_state, ()) {
   steepwalk::testing::print_rapidcheck_configuration();
-  se::StateEstimator est(se::EstimatorConfig{}, hyq());
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, hyq());
   est.reset(standing_frame(0.0), st::flat_normals());
   RC_ASSERT(est.state().initialised);
   const int n = *rc::gen::inRange(1, 60);
@@ -193,7 +196,8 @@ RC_BOOST_PROP(garbage_frames_never_produce_a_non_finite_state, ()) {
 
 // update() before a successful reset() resets; a rejected reset leaves the estimator uninitialised.
 BOOST_AUTO_TEST_CASE(update_before_reset_initialises) {
-  se::StateEstimator est(se::EstimatorConfig{}, hyq());
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, hyq());
   BOOST_TEST(!est.state().initialised);
   se::SensorFrame bad = standing_frame(0.0);
   bad.tau[0] = kNaN;

@@ -83,7 +83,9 @@ StandStats run_stand(const ss::Terrain& terrain, NormalOf normal_of, double dura
   }
   sim.set_applied_torques(tau_ff);
 
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+
+  se::StateEstimator est(default_cfg, m);
   constexpr double kp = 3000.0;
   constexpr double kd = 30.0;
   StandStats r;

@@ -33,7 +33,8 @@ const HyqModel& hyq() {
 RC_BOOST_PROP(reset_places_the_feet_on_the_zero_height, ()) {
   steepwalk::testing::print_rapidcheck_configuration();
   const HyqModel& m = hyq();
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, m);
   const Mat3 R_WB =
       steepwalk::model::rotation_about_axis(Vec3::UnitZ(), st::gen_uniform(-3.1, 3.1)) * st::gen_rotation(0.6);
   JointVector q = m.parameters().default_pose;
@@ -75,7 +76,8 @@ RC_BOOST_PROP(reset_places_the_feet_on_the_zero_height, ()) {
 // not the trunk's), and com_vel_W carries the rate of that change.
 BOOST_AUTO_TEST_CASE(com_includes_the_legs) {
   const HyqModel& m = hyq();
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, m);
   JointVector q = m.parameters().default_pose;
   est.reset(st::static_frame(m, 0.0, q, Mat3::Identity(), st::standing_forces(m)), st::flat_normals());
   const Vec3 com0_B = est.state().com_W - est.state().base_pos_W;
@@ -101,7 +103,8 @@ BOOST_AUTO_TEST_CASE(com_includes_the_legs) {
 // the velocity near zero; the bias only offsets the velocity by about bias·τ_v (τ_v ≈ 50 ms).
 BOOST_AUTO_TEST_CASE(standing_with_a_biased_imu_does_not_drift) {
   const HyqModel& m = hyq();
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, m);
   const Mat3 R_WB = steepwalk::model::rotation_about_axis(Vec3(0.3, 1.0, 0.0).normalized(), 0.2);
   const JointVector q = m.parameters().default_pose;
   std::mt19937_64 rng(4242);
@@ -130,7 +133,8 @@ BOOST_AUTO_TEST_CASE(standing_with_a_biased_imu_does_not_drift) {
 // No foot in stance: the IMU alone (exact for a constant acceleration), and every such tick counted.
 BOOST_AUTO_TEST_CASE(no_stance_integrates_the_imu_and_counts) {
   const HyqModel& m = hyq();
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, m);
   const Mat3 R_WB = steepwalk::model::rotation_about_axis(Vec3::UnitZ(), 0.7);
   const JointVector q = m.parameters().default_pose;
   est.reset(st::static_frame(m, 0.0, q, R_WB, st::standing_forces(m)), st::flat_normals());
@@ -156,7 +160,8 @@ BOOST_AUTO_TEST_CASE(no_stance_integrates_the_imu_and_counts) {
 // u·3/4 and the others' about u/4 (v̂ averages the four feet), so a threshold between them finds it.
 BOOST_AUTO_TEST_CASE(a_sliding_foot_shows_in_its_slip_speed) {
   const HyqModel& m = hyq();
-  se::StateEstimator est(se::EstimatorConfig{}, m);
+  const se::EstimatorConfig default_cfg{};
+  se::StateEstimator est(default_cfg, m);
   const JointVector q0 = m.parameters().default_pose;
   est.reset(st::static_frame(m, 0.0, q0, Mat3::Identity(), st::standing_forces(m)), st::flat_normals());
   const Vec3 base0 = est.state().base_pos_W;

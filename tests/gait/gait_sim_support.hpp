@@ -36,8 +36,9 @@ class ClosedLoop {
   ClosedLoop(double groove_deg, double mu_sim, double mu_ctrl, const control::ControllerConfig& cc = {},
              const GaitConfig& gc = {})
       : cc_(cc),
-        wbc_(cc, model_),
-        gait_(cc, gc, model_),
+        gc_(gc),
+        wbc_(cc_, model_),
+        gait_(cc_, gc_, model_),
         sim_(model_, groove_deg < 0.0 ? sim::Terrain::flat() : sim::Terrain::groove(deg(groove_deg)), options(mu_sim)),
         theta_(groove_deg < 0.0 ? 0.0 : deg(groove_deg)),
         groove_(groove_deg >= 0.0),
@@ -137,6 +138,7 @@ class ClosedLoop {
 
   model::HyqModel model_;
   control::ControllerConfig cc_;
+  GaitConfig gc_;
   control::WholeBodyController wbc_;
   StaticWalk gait_;
   sim::Simulator sim_;

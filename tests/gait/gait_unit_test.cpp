@@ -50,7 +50,7 @@ struct Rig {
   std::vector<Event> events;
 
   Rig() { walk.reset(robot.input(t)); }
-  explicit Rig(const gait::GaitConfig& g) : gc(g), walk(cc, g, m) { walk.reset(robot.input(t)); }
+  explicit Rig(const gait::GaitConfig& g) : gc(g), walk(cc, gc, m) { walk.reset(robot.input(t)); }
 
   void tick() {
     const gait::GaitInput in = robot.input(t);
@@ -164,13 +164,16 @@ BOOST_AUTO_TEST_CASE(gait_config_validation_names_the_key) {
   c = {};
   c.target_max_moves = -1;
   expect_throw(c, "target_max_moves");
-  // The constructor validates both configurations.
-  control::ControllerConfig cc;
-  cc.t_swing_s = -1.0;
-  BOOST_CHECK_THROW(gait::StaticWalk(cc, gait::GaitConfig{}), std::invalid_argument);
+  // Table 1's walk parameters are the gait's too.
   c = {};
-  c.apex_fraction = 1.5;
-  BOOST_CHECK_THROW(gait::StaticWalk(control::ControllerConfig{}, c), std::invalid_argument);
+  c.t_swing_s = -1.0;
+  expect_throw(c, "t_swing_s");
+  c = {};
+  c.gait_sequence[2] = c.gait_sequence[0];
+  expect_throw(c, "gait_sequence[2]");
+  c = {};
+  c.height_m = 3.0;
+  expect_throw(c, "height_m");
 }
 
 // Fig. 4 timings and the sequence RH, RF, LH, LF of Table 1 / Appendix A.
@@ -178,19 +181,19 @@ BOOST_AUTO_TEST_CASE(state_machine_timings_and_sequence) {
   Rig r;
   BOOST_TEST(r.walk.walk(10.0));
   r.run(4 * 11.5);
-  const auto& cc = r.cc;
+  const auto& gc = r.gc;
   std::vector<int> swing_legs;
   for (std::size_t k = 0; k + 1 < r.events.size(); ++k) {
     const Event& e = r.events[k];
     const double dur = r.events[k + 1].t - e.t;
-    if (e.phase == Phase::kMoveCom) BOOST_TEST(std::abs(dur - cc.t_move_com_s) < 1.5 * kDt);
-    if (e.phase == Phase::kUnload) BOOST_TEST(std::abs(dur - cc.t_load_s) < 1.5 * kDt);
-    if (e.phase == Phase::kLoad) BOOST_TEST(std::abs(dur - cc.t_load_s) < 1.5 * kDt);
+    if (e.phase == Phase::kMoveCom) BOOST_TEST(std::abs(dur - gc.t_move_com_s) < 1.5 * kDt);
+    if (e.phase == Phase::kUnload) BOOST_TEST(std::abs(dur - gc.t_load_s) < 1.5 * kDt);
+    if (e.phase == Phase::kLoad) BOOST_TEST(std::abs(dur - gc.t_load_s) < 1.5 * kDt);
     if (e.phase == Phase::kSwing) {
       swing_legs.push_back(e.leg);
       // Nominal swing, then a short search until the fake ground reports touchdown_force_N.
-      BOOST_TEST(dur >= cc.t_swing_s - 1.5 * kDt);
-      BOOST_TEST(dur < cc.t_swing_s + 0.5);
+      BOOST_TEST(dur >= gc.t_swing_s - 1.5 * kDt);
+      BOOST_TEST(dur < gc.t_swing_s + 0.5);
     }
     // Order of Fig. 4.
     const Phase next = r.events[k + 1].phase;
@@ -220,7 +223,7 @@ BOOST_AUTO_TEST_CASE(unload_and_load_ramps) {
   const std::size_t u = static_cast<std::size_t>(leg);
   const double f0 = r.ctrl.f_max_N[u];
   BOOST_TEST(std::abs(f0 - 180.0) < 1e-9);  // the normal force the estimator reported
-  const double T = r.cc.t_load_s;
+  const double T = r.gc.t_load_s;
   const double f_default = r.cc.f_max_mass_multiple * r.m.total_mass();
   double prev = f0;
   while (r.walk.phase() == Phase::kUnload) {
@@ -273,7 +276,7 @@ BOOST_AUTO_TEST_CASE(com_target_placement_and_spline) {
   const Eigen::Vector2d t_xy = target.head<2>();
   const Eigen::Vector2d e = (b - a).normalized();
   const double dist_to_edge = std::abs(e.x() * (t_xy - a).y() - e.y() * (t_xy - a).x());
-  BOOST_TEST(std::abs(dist_to_edge - r.cc.stability_margin_m) < 1e-9);
+  BOOST_TEST(std::abs(dist_to_edge - r.gc.stability_margin_m) < 1e-9);
   BOOST_TEST(std::abs((t_xy - mid).dot(e)) < 1e-9);        // on the perpendicular through the midpoint
   BOOST_TEST((t_xy - p[0]).norm() < (mid - p[0]).norm());  // towards the interior (the LF side)
   BOOST_TEST(std::abs(target.z() - in.com_W.z()) < 1e-12);
@@ -295,7 +298,7 @@ BOOST_AUTO_TEST_CASE(com_target_placement_and_spline) {
   }
   BOOST_TEST((r.ctrl.desired.com_W - r.walk.com_target_W()).norm() < 1e-9);
   BOOST_TEST(r.ctrl.desired.com_vel_W.norm() < 1e-9);
-  const double expected_peak = 15.0 / 8.0 * (r.walk.com_target_W() - in.com_W).norm() / r.cc.t_move_com_s;
+  const double expected_peak = 15.0 / 8.0 * (r.walk.com_target_W() - in.com_W).norm() / r.gc.t_move_com_s;
   BOOST_TEST(std::abs(vmax - expected_peak) < 1e-3 * expected_peak + 1e-6);
   // Base held horizontal at the start yaw.
   BOOST_TEST((r.ctrl.desired.R_WB - Eigen::Matrix3d::Identity()).norm() < 1e-12);
@@ -313,7 +316,7 @@ BOOST_AUTO_TEST_CASE(swing_shape_clearance_and_touchdown_point) {
   const gait::GaitInput in = r.robot.input(r.t);
   const Vec3 hip_W = in.base_pos_W + r.m.hip_position(static_cast<Leg>(leg));
   const Vec3 target = r.walk.swing_target_W();
-  BOOST_TEST(std::abs(target.x() - (hip_W.x() + r.cc.step_length_offset_m)) < 1e-9);
+  BOOST_TEST(std::abs(target.x() - (hip_W.x() + r.gc.step_length_offset_m)) < 1e-9);
   BOOST_TEST(std::abs(target.y() - p0.y()) < 1e-9);
   BOOST_TEST(std::abs(target.z() - p0.z()) < 1e-9);
   const double t_start = r.t - kDt;
@@ -321,14 +324,14 @@ BOOST_AUTO_TEST_CASE(swing_shape_clearance_and_touchdown_point) {
   double max_fk_error = 0.0;
   double max_back = 0.0;
   double prev_x = p0.x();
-  while (r.walk.phase() == Phase::kSwing && r.t - t_start < r.cc.t_swing_s - kDt) {
+  while (r.walk.phase() == Phase::kSwing && r.t - t_start < r.gc.t_swing_s - kDt) {
     r.tick();
     const Vec3 p = r.walk.swing_foot_reference_W();
     const double h = p.z() - p0.z();
     const double s = r.t - kDt - t_start;
     max_h = std::max(max_h, h);
-    if (s > 0.05 && s < r.cc.t_swing_s - 0.05) min_h_before_end = std::min(min_h_before_end, h);
-    if (std::abs(s - r.gc.apex_fraction * r.cc.t_swing_s) < 0.5 * kDt) h_at_apex = h;
+    if (s > 0.05 && s < r.gc.t_swing_s - 0.05) min_h_before_end = std::min(min_h_before_end, h);
+    if (std::abs(s - r.gc.apex_fraction * r.gc.t_swing_s) < 0.5 * kDt) h_at_apex = h;
     max_back = std::max(max_back, prev_x - p.x());
     prev_x = p.x();
     // FK of the joint reference = the foot reference (in B, the base is horizontal at base_W).
@@ -337,9 +340,9 @@ BOOST_AUTO_TEST_CASE(swing_shape_clearance_and_touchdown_point) {
     max_fk_error = std::max(max_fk_error, (fk_W - p).norm());
     BOOST_TEST(!r.ctrl.stance[u]);
   }
-  BOOST_TEST(std::abs(h_at_apex - r.cc.step_height_m) < 1e-6);  // the via point at stepH
-  BOOST_TEST(max_h >= r.cc.step_height_m - 1e-9);
-  BOOST_TEST(max_h < r.cc.step_height_m + 0.03);
+  BOOST_TEST(std::abs(h_at_apex - r.gc.step_height_m) < 1e-6);  // the via point at stepH
+  BOOST_TEST(max_h >= r.gc.step_height_m - 1e-9);
+  BOOST_TEST(max_h < r.gc.step_height_m + 0.03);
   BOOST_TEST(min_h_before_end > 0.0);  // clearance: never back on the surface before the end
   BOOST_TEST(max_back < 1e-4);         // no backward motion along the walking direction
   BOOST_TEST(max_fk_error < 1e-9);
@@ -358,7 +361,7 @@ BOOST_AUTO_TEST_CASE(swing_acceleration_reference_is_the_rate_derivative) {
   const int leg = r.walk.swing_leg();
   const double t_start = r.t - kDt;
   std::vector<Vec3> qd, qdd;
-  while (r.walk.phase() == Phase::kSwing && r.t - t_start < r.cc.t_swing_s - 2 * kDt) {
+  while (r.walk.phase() == Phase::kSwing && r.t - t_start < r.gc.t_swing_s - 2 * kDt) {
     r.tick();
     qd.push_back(r.ctrl.qd_swing_ref.segment<3>(3 * leg));
     qdd.push_back(r.ctrl.qdd_swing_ref.segment<3>(3 * leg));
@@ -389,7 +392,7 @@ BOOST_AUTO_TEST_CASE(early_touchdown_ends_the_swing) {
   r.robot.ground_stiffness_N_m = 2e4;
   gait::test::FakeRobot& fake = r.robot;
   (void)fake;
-  BOOST_REQUIRE(r.run_until(r.cc.t_swing_s * 0.95, [&] { return r.t - t_start > 0.85 * r.cc.t_swing_s; }));
+  BOOST_REQUIRE(r.run_until(r.gc.t_swing_s * 0.95, [&] { return r.t - t_start > 0.85 * r.gc.t_swing_s; }));
   // Now report a large force as if the ground were here.
   gait::GaitInput in = r.robot.input(r.t);
   in.normal_force_N[static_cast<std::size_t>(leg)] = 2.0 * r.gc.touchdown_force_N;
@@ -426,22 +429,22 @@ BOOST_AUTO_TEST_CASE(no_ground_search_is_a_defined_event) {
   double prev_z = 1e9;
   BOOST_REQUIRE(r.run_until(10.0, [&] {
     const double s = r.t - kDt - t_start;
-    if (s > r.cc.t_swing_s + kDt && !r.walk.no_ground()) {
+    if (s > r.gc.t_swing_s + kDt && !r.walk.no_ground()) {
       const Vec3 p = r.walk.swing_foot_reference_W();
       // Constant speed along −n (n = +z here), from the target down.
       BOOST_TEST(std::abs(p.x() - target.x()) < 1e-9);
       BOOST_TEST(p.z() <= prev_z + 1e-12);
       prev_z = p.z();
       last_depth = target.z() - p.z();
-      BOOST_TEST(std::abs(last_depth - r.gc.search_speed_m_s * (s - r.cc.t_swing_s)) <
+      BOOST_TEST(std::abs(last_depth - r.gc.search_speed_m_s * (s - r.gc.t_swing_s)) <
                  1.5 * kDt * r.gc.search_speed_m_s);
     }
     return r.walk.no_ground();
   }));
   const double stop_s = r.t - kDt - t_start;
   // Stopped at the search limit, or earlier by the σ_min guard / workspace limit of Sec. 3.3.
-  BOOST_TEST(stop_s <= r.cc.t_swing_s + r.gc.search_limit_m / r.gc.search_speed_m_s + 2 * kDt);
-  if (stop_s < r.cc.t_swing_s + r.gc.search_limit_m / r.gc.search_speed_m_s - 2 * kDt) {
+  BOOST_TEST(stop_s <= r.gc.t_swing_s + r.gc.search_limit_m / r.gc.search_speed_m_s + 2 * kDt);
+  if (stop_s < r.gc.t_swing_s + r.gc.search_limit_m / r.gc.search_speed_m_s - 2 * kDt) {
     const Vec3 p_next = target - (last_depth + r.gc.search_speed_m_s * kDt) * Vec3::UnitZ();
     Vec3 q_leg = r.ctrl.q_swing_ref.segment<3>(3 * leg);
     const auto st = r.m.inverse_kinematics(static_cast<Leg>(leg), p_next - r.robot.base_W(), q_leg);
@@ -478,8 +481,8 @@ BOOST_AUTO_TEST_CASE(resume_continues_the_sequence_after_a_halt) {
   BOOST_TEST(!r.walk.halted());
   BOOST_TEST(r.walk.walk(1.0));
   BOOST_REQUIRE(r.run_until(12.0, [&] { return r.walk.swing_leg() >= 0; }));
-  BOOST_TEST(first == static_cast<int>(steepwalk::control::ControllerConfig{}.gait_sequence[0]));
-  BOOST_TEST(r.walk.swing_leg() == static_cast<int>(steepwalk::control::ControllerConfig{}.gait_sequence[1]));
+  BOOST_TEST(first == static_cast<int>(gait::GaitConfig{}.gait_sequence[0]));
+  BOOST_TEST(r.walk.swing_leg() == static_cast<int>(gait::GaitConfig{}.gait_sequence[1]));
 }
 
 BOOST_AUTO_TEST_CASE(halt_finishes_the_step_then_stands) {
@@ -633,10 +636,10 @@ BOOST_AUTO_TEST_CASE(height_correction_during_load) {
   BOOST_TEST(std::abs(z_start - z0) < 1e-9);  // continuous at the start of the load
   double z_feet = 0.0;
   for (const Vec3& f : r.robot.feet_W()) z_feet += f.z() / 4.0;
-  const double z_goal = z_feet + r.cc.height_m;
+  const double z_goal = z_feet + r.gc.height_m;
   BOOST_REQUIRE(std::abs(z_goal - z0) > 0.01);  // the stand pose is not at h_d, so there is something to correct
   while (r.walk.phase() == Phase::kLoad) {
-    const double tau = (r.t - kDt - t0) / r.cc.t_load_s;
+    const double tau = (r.t - kDt - t0) / r.gc.t_load_s;
     const double s = 10 * std::pow(tau, 3) - 15 * std::pow(tau, 4) + 6 * std::pow(tau, 5);
     BOOST_TEST(std::abs(r.ctrl.desired.com_W.z() - (z_start + (z_goal - z_start) * s)) < 1e-6);
     r.tick();
@@ -675,8 +678,10 @@ BOOST_AUTO_TEST_CASE(non_finite_input_holds_the_outputs) {
   }
   BOOST_TEST(r.walk.counters().invalid_inputs == 5u);
   // A fresh walk ignores an unusable reset and leaves the caller's input alone until a usable one arrives.
-  model::HyqModel m;
-  gait::StaticWalk w(control::ControllerConfig{}, gait::GaitConfig{}, m);
+  const model::HyqModel m;
+  const control::ControllerConfig cc;
+  const gait::GaitConfig gc;
+  gait::StaticWalk w(cc, gc, m);
   gait::GaitInput bad = r.robot.input(0.0);
   bad.base_pos_W.y() = std::nan("");
   control::ControlInput c;
@@ -710,8 +715,8 @@ BOOST_AUTO_TEST_CASE(height_keeps_every_stance_leg_a_reach_margin_on_a_slope) {
   gait::GaitInput flat = r.robot.input(0.0);
   double z_feet = 0.0;
   for (const Vec3& f : flat.foot_pos_W) z_feet += f.z() / 4.0;
-  const double z_flat = r.walk.reach_limited_height(flat, flat.com_W.head<2>(), z_feet + r.cc.height_m, -1);
-  BOOST_TEST(z_flat == z_feet + r.cc.height_m);
+  const double z_flat = r.walk.reach_limited_height(flat, flat.com_W.head<2>(), z_feet + r.gc.height_m, -1);
+  BOOST_TEST(z_flat == z_feet + r.gc.height_m);
   BOOST_TEST(r.walk.counters().height_limits == 0u);
 
   // 15° uphill along +x: every foot on the plane z = x tan 15° (the base stays level above the origin).
@@ -722,7 +727,7 @@ BOOST_AUTO_TEST_CASE(height_keeps_every_stance_leg_a_reach_margin_on_a_slope) {
     f.z() += k * f.x();
     z_feet += f.z() / 4.0;
   }
-  const double z_hd = z_feet + r.cc.height_m;
+  const double z_hd = z_feet + r.gc.height_m;
   const Vec3 hd_com(slope.com_W.x(), slope.com_W.y(), z_hd);
   BOOST_TEST(!margin_ok(slope, hd_com, r.gc.reach_margin_m));  // the bug: h_d leaves the hind legs no margin
   const double z = r.walk.reach_limited_height(slope, slope.com_W.head<2>(), z_hd, -1);
@@ -774,11 +779,11 @@ BOOST_AUTO_TEST_CASE(swing_target_is_step_length_from_below_the_hip_on_a_slope) 
   const Vec3 p0 = lift.foot_pos_W[static_cast<std::size_t>(leg)];
   const Vec3 hip = lift.base_pos_W + lift.R_WB * r.m.hip_position(static_cast<Leg>(leg));
   const Vec3 p1 = r.walk.swing_target_W();
-  BOOST_TEST(std::abs(p1.x() - (hip.x() + r.cc.step_length_offset_m * std::cos(theta))) < 1e-9);
+  BOOST_TEST(std::abs(p1.x() - (hip.x() + r.gc.step_length_offset_m * std::cos(theta))) < 1e-9);
   BOOST_TEST(std::abs(p1.y() - p0.y()) < 1e-9);
   BOOST_TEST(std::abs((p1 - p0).dot(n)) < 1e-9);  // on the foot's plane
   // The hip's own coordinate along the tilted direction would put it h·sin θ further forward.
   const Vec3 fwd(std::cos(theta), 0.0, std::sin(theta));
-  const Vec3 hip_reading = p0 + ((hip - p0).dot(fwd) + r.cc.step_length_offset_m) * fwd;
+  const Vec3 hip_reading = p0 + ((hip - p0).dot(fwd) + r.gc.step_length_offset_m) * fwd;
   BOOST_TEST(hip_reading.x() - p1.x() > 0.1);
 }

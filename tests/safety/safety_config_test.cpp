@@ -1,5 +1,5 @@
 // SafetyConfig validation: every key rejects values outside its range (and NaN) with a message naming the key,
-// the value and the allowed range; the monitor's constructor validates.
+// the value and the allowed range (the tick validates the configuration once: tests/tick).
 #define BOOST_TEST_MODULE safety_config
 #include <boost/test/unit_test.hpp>
 
@@ -98,7 +98,6 @@ BOOST_AUTO_TEST_CASE(every_double_key_names_key_value_and_range) {
       const std::string expected =
           "SafetyConfig: " + k.key + " = " + v.text + " is out of range; allowed: " + k.allowed;
       BOOST_TEST(message_of(c) == expected);
-      BOOST_CHECK_THROW(SafetyMonitor{c}, std::invalid_argument);
     }
   }
 }
@@ -141,5 +140,4 @@ BOOST_AUTO_TEST_CASE(boundaries_that_are_allowed) {
   c.sensor_fault_ticks_to_latch = 1;
   c.max_sensor_gap_s = 1.0;
   BOOST_TEST(message_of(c).empty());
-  BOOST_CHECK_NO_THROW(SafetyMonitor{c});
 }

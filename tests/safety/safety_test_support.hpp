@@ -70,11 +70,12 @@ inline double deg(double d) { return d * std::numbers::pi / 180.0; }
 /// A monitor and a frame; tick() advances the sensor clock by 1 ms and checks the frame.
 struct Rig {
   model::HyqModel model;
+  SafetyConfig config;
   SafetyMonitor monitor;
   Frame frame;
   SafetyDecision last{};
 
-  explicit Rig(const SafetyConfig& c = {}) : model(), monitor(c, model), frame(model) {}
+  explicit Rig(const SafetyConfig& c = {}) : model(), config(c), monitor(config, model), frame(model) {}
   SafetyDecision tick() {
     frame.time_s += kTick_s;
     last = monitor.check(frame.input());

@@ -21,15 +21,16 @@ ALLOWED = {
     "steepwalk_safety": {"base", "model"},
     "steepwalk_control": {"base", "model", "qp"},
     "steepwalk_gait": {"base", "control", "model", "qp"},
-    # the C ABI composes the tick
-    "steepwalk": {"base", "qp", "model", "estimation", "safety", "control", "gait"},
+    # the tick composes the modules; the C ABI is marshalling over it
+    "steepwalk_tick": {"base", "model", "estimation", "safety", "control", "gait"},
+    "steepwalk": {"tick"},
     # the simulator uses the model (and the ABI's plain C types, a header only)
     "steepwalk_sim": {"base", "model"},
     # the groove-walk harness closes the loop: simulator + the controller through its C ABI only
     "steepwalk_harness": {"base", "sim", "model", "steepwalk"},
 }
 CORE = {"steepwalk_base", "steepwalk_qp", "steepwalk_model", "steepwalk_estimation", "steepwalk_safety",
-        "steepwalk_control", "steepwalk_gait", "steepwalk"}
+        "steepwalk_control", "steepwalk_gait", "steepwalk_tick", "steepwalk"}
 FORBIDDEN_IN_CORE = re.compile(r"(?i)(cgal|fcl|mujoco|steepwalk(::|_)sim)")
 FORBIDDEN_IN_SIM = re.compile(r"(?i)(cgal|fcl|mujoco)")
 

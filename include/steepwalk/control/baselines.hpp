@@ -24,6 +24,12 @@ enum class ControllerVariant : int {
   kFlatNormals = 2,           ///< baseline (2)
   kGravityCompensation = 3,   ///< baseline (3)
 };
+inline constexpr std::array<base::Named<ControllerVariant>, 4> kVariantNames{{
+    {ControllerVariant::kWbc, "wbc"},
+    {ControllerVariant::kHighGainPd, "high_gain_pd"},
+    {ControllerVariant::kFlatNormals, "flat_normals"},
+    {ControllerVariant::kGravityCompensation, "gravity_compensation"},
+}};
 /// "wbc", "high_gain_pd", "flat_normals", "gravity_compensation"
 [[nodiscard]] const char* variant_name(ControllerVariant v) noexcept;
 /// Inverse of variant_name; false (v untouched) for any other string.
@@ -36,6 +42,16 @@ struct BaselineGains {
   double kp_low = 150.0;   ///< N m/rad, baseline (3)
   double kd_low = 3.0;     ///< N m s/rad
 };
+
+/// The keys of BaselineGains (base/fields.hpp): the `baseline` section of the tick's configuration.
+template <class Self, class V>
+  requires base::SectionOf<Self, BaselineGains>
+void visit_fields(Self& b, V&& v) {
+  v("kp_high", b.kp_high);
+  v("kd_high", b.kd_high);
+  v("kp_low", b.kp_low);
+  v("kd_low", b.kd_low);
+}
 
 /// Eq. 13: joint torques (12, N m) that balance gravity g (model.generalized_gravity) in the null space of the
 /// stance feet's contact constraints. stance selects the rows of J_c (at least one leg; none → the joints'

@@ -1,20 +1,21 @@
 // steepwalk::control — configuration of the whole-body controller (paper Sec. 2, 3, 5.3, 5.4; Table 1).
 //
-// ControllerConfig holds every parameter of the controller and of the static walk (the gait module reads the
-// walk parameters from here). Defaults are the paper's Table 1; the few parameters the paper does not give are
-// marked "not in the paper" here and in docs/configuration.md with the reason for the value. A configuration is
-// validated once (validate(), also called by from_yaml_*() and by the WholeBodyController constructor) and is
-// never changed by the real-time path.
+// ControllerConfig holds every parameter of the whole-body controller (the static walk's are gait::GaitConfig's).
+// Defaults are the paper's Table 1 where the paper gives a value; the parameters the paper does not give are marked
+// "not in the paper" here and in docs/configuration.md with the reason for the value. A configuration is validated
+// once (validate(); tick::TickModel does it for the whole tick) and is never changed by the real-time path: the
+// controller holds a reference to it. Its keys are described once, by visit_fields() (base/fields.hpp), for the
+// loader and the writer of the tick's configuration.
 #pragma once
 
+#include <steepwalk/base/fields.hpp>
 #include <steepwalk/model/hyq_model.hpp>
 
 #include <Eigen/Core>
 
 #include <array>
 #include <optional>
-#include <string>
-#include <string_view>
+#include <span>
 
 namespace steepwalk::control {
 
@@ -29,6 +30,12 @@ enum class Regularization : int {
   kNormalAlignment = 2,  ///< W = blkdiag(T_i W_n T_iᵀ), W_n = diag(K_t1, K_t2, 1) (eq. 16)
 };
 
+inline constexpr std::array<base::Named<Regularization>, 3> kRegularizationNames{{
+    {Regularization::kForceNorm, "force_norm"},
+    {Regularization::kTorqueMin, "torque_min"},
+    {Regularization::kNormalAlignment, "normal_alignment"},
+}};
+
 /// Which linearisation of the friction cone |f_t| ≤ μ f_n the rows of eq. 8 use.
 enum class FrictionPyramid : int {
   kCircumscribed = 0,  ///< |f·t_k| ≤ μ f_n, k = 1, 2 (eq. 8 as printed; its corners lie outside the cone)
@@ -40,11 +47,22 @@ enum class FrictionPyramid : int {
   kDiamond = 2,
 };
 
+inline constexpr std::array<base::Named<FrictionPyramid>, 3> kFrictionPyramidNames{{
+    {FrictionPyramid::kCircumscribed, "circumscribed"},
+    {FrictionPyramid::kInscribed, "inscribed"},
+    {FrictionPyramid::kDiamond, "diamond"},
+}};
+
 /// The swing-leg joint law of eq. 10 (swing_leg.hpp).
 enum class SwingGains : int {
   kJointPd = 0,        ///< K_sw, D_sw on every joint (Table 1 as printed)
   kInertiaScaled = 1,  ///< M(q)[ω² e + 2ζω ė]: one error bandwidth on every joint direction (default)
 };
+
+inline constexpr std::array<base::Named<SwingGains>, 2> kSwingGainsNames{{
+    {SwingGains::kJointPd, "joint_pd"},
+    {SwingGains::kInertiaScaled, "inertia_scaled"},
+}};
 
 /// All parameters of the controller. Units: SI; gains per Table 1 (they carry force and moment units because the
 /// PD laws of eq. 3–4 are applied multiplied through by m and I_G, issue 3 §1).
@@ -123,26 +141,53 @@ struct ControllerConfig {
   double control_rate_hz = 1000.0;  ///< rate of compute() calls, i.e. of the joint PD (> 0)
   double wbc_rate_hz = 1000.0;      ///< rate of the GRF QP, ≤ control_rate_hz (the paper ran it at 133 Hz)
 
-  // ---- static walk (Table 1, Sec. 3); stored and validated here, used by the gait module ----
-  std::array<model::Leg, model::kNumLegs> gait_sequence{model::Leg::kRH, model::Leg::kRF, model::Leg::kLH,
-                                                        model::Leg::kLF};  ///< a permutation of the four legs
-  double step_length_offset_m = 0.11;                                      ///< stepLoff (≥ 0)
-  double step_height_m = 0.1;                                              ///< stepH (> 0)
-  double stability_margin_m = 0.09;                                        ///< d (≥ 0)
-  double t_move_com_s = 4.0;                                               ///< t_mcom (> 0)
-  double t_load_s = 2.5;   ///< t_load, duration of unload and of load (> 0)
-  double t_swing_s = 2.0;  ///< t_sw (> 0)
-  double height_m = 0.6;   ///< h^d, desired robot height (> 0)
-
   /// Throws std::invalid_argument naming the key, the value and the allowed range of the first bad parameter.
   void validate() const;
 
-  /// Parse a YAML mapping of the keys documented in docs/configuration.md (absent keys keep their defaults) and
-  /// validate. @throws std::invalid_argument for a syntax error, an unknown key, a wrong type or a bad value.
-  static ControllerConfig from_yaml_string(std::string_view yaml);
-  /// As from_yaml_string() on the file's contents; the message also names the file.
-  static ControllerConfig from_yaml_file(const std::string& path);
 };
+
+/// The keys of a ControllerConfig (base/fields.hpp), in the order of docs/configuration.md.
+template <class Self, class V>
+  requires base::SectionOf<Self, ControllerConfig>
+void visit_fields(Self& c, V&& v) {
+  v("kp_com", c.kp_com);
+  v("kd_com", c.kd_com);
+  v("kp_base", c.kp_base);
+  v("kd_base", c.kd_base);
+  v("mu", c.mu);
+  v("wrench_weights", c.wrench_weights);
+  v("alpha", c.alpha);
+  v("regularization", c.regularization, base::names(kRegularizationNames));
+  v("torque_weights", c.torque_weights);
+  v("normal_alignment_kt1", c.normal_alignment_kt1);
+  v("normal_alignment_kt2", c.normal_alignment_kt2);
+  v("friction_pyramid", c.friction_pyramid, base::names(kFrictionPyramidNames));
+  v("walk_tangent_weight", c.walk_tangent_weight);
+  v("f_min_N", c.f_min_N);
+  v("f_max_mass_multiple", c.f_max_mass_multiple);
+  v("torque_limit_constraints", c.torque_limit_constraints);
+  v("torque_limit_row_fraction", c.torque_limit_row_fraction);
+  v("qp_kkt_tolerance", c.qp_kkt_tolerance);
+  v("qp_max_iterations", c.qp_max_iterations);
+  v("com_offset_B", c.com_offset_B);
+  v("inertia_B", c.inertia_B);
+  v("stance_leg_gravity", c.stance_leg_gravity);
+  v("kp_stance", c.kp_stance);
+  v("kd_stance", c.kd_stance);
+  v("k_swing", c.k_swing);
+  v("d_swing", c.d_swing);
+  v("swing_gains", c.swing_gains, base::names(kSwingGainsNames));
+  v("swing_bandwidth_rad_s", c.swing_bandwidth_rad_s);
+  v("swing_damping_ratio", c.swing_damping_ratio);
+  v("swing_feedforward", c.swing_feedforward);
+  v("torque_slew_limit_Nm_per_s", c.torque_slew_limit_Nm_per_s);
+  v("stance_entry_blend_s", c.stance_entry_blend_s);
+  v("max_fallback_ticks", c.max_fallback_ticks);
+  v("wrench_residual_threshold", c.wrench_residual_threshold);
+  v("wrench_residual_ticks", c.wrench_residual_ticks);
+  v("control_rate_hz", c.control_rate_hz);
+  v("wbc_rate_hz", c.wbc_rate_hz);
+}
 
 /// "force_norm", "torque_min", "normal_alignment"
 [[nodiscard]] const char* regularization_name(Regularization r) noexcept;

@@ -111,6 +111,26 @@ void contact_tangents(const Vec3& normal_W, const Vec3& walk_direction_W, Vec3& 
                                           const Vec3& f_W,
                                           FrictionPyramid pyramid = FrictionPyramid::kCircumscribed) noexcept;
 
+/// What the GRF QP takes from the controller's configuration: S_w, α, the regulariser and its weights, the pyramid,
+/// the torque-row option and the QP settings. Held by value (a few numbers), so a QP with its own settings (the
+/// gait's feasibility check) needs no ControllerConfig of its own.
+struct GrfSettings {
+  Vec6 wrench_weights = Vec6::Ones();
+  double alpha = 0.01;
+  Regularization regularization = Regularization::kTorqueMin;
+  Vec3 torque_weights = Vec3::Ones();
+  double normal_alignment_kt1 = 1.0;
+  double normal_alignment_kt2 = 1.0;
+  FrictionPyramid friction_pyramid = FrictionPyramid::kCircumscribed;
+  double walk_tangent_weight = 0.0;
+  bool torque_limit_constraints = false;
+  double qp_kkt_tolerance = 1e-9;
+  int qp_max_iterations = 0;
+
+  /// The GRF settings of a (validated) controller configuration.
+  [[nodiscard]] static GrfSettings from(const ControllerConfig& c) noexcept;
+};
+
 class GrfOptimizer {
  public:
   using HMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxVariables, kMaxVariables>;
@@ -119,9 +139,10 @@ class GrfOptimizer {
   using RVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
   using AMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxVariables>;
 
-  /// Takes S_w, α, the regulariser, W_τ, K_t1/K_t2, the pyramid, the torque-row option and the QP settings from
-  /// config (validated here). @throws std::invalid_argument for an invalid config.
-  explicit GrfOptimizer(const ControllerConfig& config);
+  /// Sizes every buffer and the three solvers for settings.
+  explicit GrfOptimizer(const GrfSettings& settings);
+  /// GrfOptimizer(GrfSettings::from(config)); config must be valid (ControllerConfig::validate()).
+  explicit GrfOptimizer(const ControllerConfig& config) : GrfOptimizer(GrfSettings::from(config)) {}
   ~GrfOptimizer();
   GrfOptimizer(GrfOptimizer&&) noexcept;
   GrfOptimizer& operator=(GrfOptimizer&&) noexcept;
@@ -144,11 +165,12 @@ class GrfOptimizer {
   [[nodiscard]] const Vec3& t1(int i) const noexcept { return t1_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] const Vec3& t2(int i) const noexcept { return t2_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] double mu_effective(int i) const noexcept { return mu_eff_[static_cast<std::size_t>(i)]; }
+  [[nodiscard]] const GrfSettings& settings() const noexcept { return settings_; }
   /// Forget all warm starts.
   void reset() noexcept;
 
  private:
-  ControllerConfig config_;
+  GrfSettings settings_;
   std::unique_ptr<qp::GrfSolver4> solver4_;
   std::unique_ptr<qp::GrfSolver3> solver3_;
   std::unique_ptr<qp::DenseSolver> dense_;  // c ∈ {1, 2} and the torque-row stage

@@ -1,6 +1,7 @@
 // steepwalk::control — the whole-body controller tick (paper Sec. 2: eq. 3–10; Sec. 3.1; Sec. 5.3).
 //
-// One WholeBodyController owns a validated ControllerConfig, the HyqModel and a workspace with the GRF solvers.
+// One WholeBodyController refers to a validated ControllerConfig and a HyqModel (both must outlive it; the tick's
+// TickModel owns them) and owns its state and a workspace with the GRF solvers.
 // compute(input, output) is the 1 kHz tick: noexcept, allocation-free, no clock reads. Per tick:
 //   1. input check (finite numbers, unit normals on stance legs, μ > 0, bounds ≥ 0); on failure a damping-only
 //      command with TickStatus::kInvalidInput;
@@ -121,8 +122,11 @@ struct ControllerCounters {
 
 class WholeBodyController {
  public:
-  /// Validates config (std::invalid_argument naming the key) and sizes the workspace.
-  explicit WholeBodyController(const ControllerConfig& config = {}, const model::HyqModel& model = model::HyqModel{});
+  /// Sizes the workspace. config must be valid (ControllerConfig::validate()); config and model are held by
+  /// reference and must outlive the controller (temporaries are refused at compile time).
+  WholeBodyController(const ControllerConfig& config, const model::HyqModel& model);
+  WholeBodyController(ControllerConfig&&, const model::HyqModel&) = delete;
+  WholeBodyController(const ControllerConfig&, model::HyqModel&&) = delete;
 
   /// One tick. noexcept, allocation-free. out is fully written on every call.
   void compute(const ControlInput& in, ControlOutput& out) noexcept;
@@ -158,11 +162,11 @@ class WholeBodyController {
   void solve_grf(const ControlInput& in, const CentroidalState& state, ControlOutput& out) noexcept;
   void protect(const ControlInput& in, ControlOutput& out) noexcept;
 
-  ControllerConfig config_;
-  model::HyqModel model_;
-  double mass_ = 0.0;
-  Vec3 com_offset_B_ = Vec3::Zero();
-  Mat3 inertia_B_ = Mat3::Identity();
+  const ControllerConfig& config_;
+  const model::HyqModel& model_;
+  const double mass_;
+  const Vec3 com_offset_B_;  // Bx_com of eq. 5 and Sec. 3.1 (config.com_offset_B or the model's at the default pose)
+  const Mat3 inertia_B_;     // I_G in B axes
   GrfOptimizer grf_;
   GrfScene scene_{};
   std::array<int, kNumLegs> scene_leg_{};    // scene contact → leg

@@ -4,7 +4,7 @@
 //
 // Depends on steepwalk::model only; it never reads simulator ground truth. The StateEstimator is sized at
 // construction and holds no heap memory; reset() and update() are noexcept and allocation-free (1 kHz tick).
-// Method, filter and assumptions: docs/estimation.md. Requirements SW-EST-0xx (spec/drafts/estimation.yaml).
+// Method, filter and assumptions: docs/estimation.md. Requirements SW-EST-0xx (spec/requirements.yaml).
 //
 // Method in brief (per tick, in this order):
 //  1. Foot force (Sec. 4.1, with the leg's own weight removed): f_i,B = −J_i⁻ᵀ(τ_leg,i − g_leg,i(q)) with gravity in
@@ -32,6 +32,7 @@
 #include <array>
 #include <cstdint>
 
+#include "steepwalk/base/fields.hpp"
 #include "steepwalk/model/hyq_model.hpp"
 
 namespace steepwalk::estimation {
@@ -90,6 +91,24 @@ struct EstimatorConfig {
   void validate() const;
 };
 
+/// The keys of an EstimatorConfig (base/fields.hpp), in the order of docs/estimation.md.
+template <class Self, class V>
+  requires base::SectionOf<Self, EstimatorConfig>
+void visit_fields(Self& c, V&& v) {
+  v("contact_on_N", c.contact_on_N);
+  v("contact_off_N", c.contact_off_N);
+  v("contact_debounce_ticks", c.contact_debounce_ticks);
+  v("sigma_min_m", c.sigma_min_m);
+  v("velocity_blend", c.velocity_blend);
+  v("position_blend", c.position_blend);
+  v("slip_filter_blend", c.slip_filter_blend);
+  v("nominal_dt_s", c.nominal_dt_s);
+  v("max_dt_s", c.max_dt_s);
+  v("quat_norm_tolerance", c.quat_norm_tolerance);
+  v("max_specific_force_mps2", c.max_specific_force_mps2);
+  v("max_gyro_rad_s", c.max_gyro_rad_s);
+}
+
 /// The estimate. Frames: W world (z up), B base. Leg-indexed arrays in the order LF, RF, LH, RH.
 struct EstimatorState {
   Vec3 base_pos_W = Vec3::Zero();  ///< base-frame origin (3), W, m
@@ -136,8 +155,11 @@ struct EstimatorCounters {
 /// Leg odometry + IMU complementary filter + foot-force/contact estimation (see the file comment).
 class StateEstimator {
  public:
-  /// @throws std::invalid_argument if cfg.validate() throws.
-  explicit StateEstimator(const EstimatorConfig& cfg = {}, const model::HyqModel& model = model::HyqModel{});
+  /// cfg must be valid (EstimatorConfig::validate()); cfg and model are held by reference and must outlive the
+  /// estimator (temporaries are refused at compile time).
+  StateEstimator(const EstimatorConfig& cfg, const model::HyqModel& model);
+  StateEstimator(EstimatorConfig&&, const model::HyqModel&) = delete;
+  StateEstimator(const EstimatorConfig&, model::HyqModel&&) = delete;
 
   /// Start standing (Sec. 4.2: the robot starts with four feet in contact): all contacts true and all feet
   /// anchored; base (x, y) = (0, 0) and base z such that the mean height of the four contact points (sphere
@@ -184,8 +206,8 @@ class StateEstimator {
   // Step 1 into st (keeps the previous force where the Jacobian is singular); returns singular legs.
   int estimate_forces(const SensorFrame& s, const Filter& f, EstimatorState& st) const noexcept;
 
-  EstimatorConfig cfg_;
-  model::HyqModel model_;
+  const EstimatorConfig& cfg_;
+  const model::HyqModel& model_;
   EstimatorState state_{};
   EstimatorCounters counters_{};
   Filter filter_{};

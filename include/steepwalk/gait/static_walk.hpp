@@ -1,6 +1,6 @@
 // steepwalk::gait — motion generation of the static walk (paper Sec. 3, Fig. 4, eq. 12; Table 1; issue 5 §1).
 //
-// StaticWalk is the state machine of Fig. 4 — move-CoM → unload → swing → load, legs in ControllerConfig's
+// StaticWalk is the state machine of Fig. 4 — move-CoM → unload → swing → load, legs in GaitConfig's
 // gait_sequence (RH, RF, LH, LF) — that fills the motion and contact fields of a control::ControlInput on every
 // 1 kHz tick: the stance flags c_st, the normal-force bounds f_min/f_max (ramped during unload/load, Sec. 3.2), the
 // desired centroidal motion (5th-order spline of the CoM with velocity and acceleration feed-forward; base held
@@ -8,8 +8,7 @@
 // walking direction. It reads only the estimator's view (GaitInput), never ground truth, and knows nothing about
 // the simulator. The stance-leg references are the controller's (it latches the stance anchors itself).
 //
-// Real time: the constructor sizes everything (it builds a control::GrfOptimizer for the target check and
-// validates both configurations); reset(), walk(), halt(), update() and the queries are noexcept, allocate
+// Real time: the constructor sizes everything (it builds a control::GrfOptimizer for the target check); reset(), walk(), halt(), update() and the queries are noexcept, allocate
 // nothing and read no clock (time comes from GaitInput::time_s). Readings of the paper: docs/gait.md.
 #pragma once
 
@@ -31,9 +30,20 @@ enum class Phase : int { kStand = 0, kMoveCom = 1, kUnload = 2, kSwing = 3, kLoa
 /// "stand", "move-com", "unload", "swing", "load"; "?" otherwise.
 [[nodiscard]] const char* phase_name(Phase p) noexcept;
 
-/// Parameters of the walk that Table 1 does not give (Table 1's are in control::ControllerConfig). Every key, its
-/// unit and the reason for its default are in docs/gait.md.
+/// Parameters of the static walk: Table 1's (gait sequence, stepLoff, stepH, d, phase durations, h_d) and those the
+/// paper does not give. Every key, its unit and the reason for its default are in docs/gait.md.
 struct GaitConfig {
+  // ---- Table 1 (Sec. 3) ----
+  std::array<model::Leg, model::kNumLegs> gait_sequence{model::Leg::kRH, model::Leg::kRF, model::Leg::kLH,
+                                                        model::Leg::kLF};  ///< a permutation of the four legs
+  double step_length_offset_m = 0.11;                                      ///< stepLoff, [0, 1]
+  double step_height_m = 0.1;                                              ///< stepH, (0, 1]
+  double stability_margin_m = 0.09;                                        ///< d, [0, 1]
+  double t_move_com_s = 4.0;                                               ///< t_mcom (> 0)
+  double t_load_s = 2.5;   ///< t_load, duration of unload and of load (> 0)
+  double t_swing_s = 2.0;  ///< t_sw (> 0)
+  double height_m = 0.6;   ///< h^d, desired robot height, (0, 2]
+
   // ---- swing end and search (Sec. 3.3) ----
   double touchdown_force_N = 30.0;  ///< contact when the estimated normal force exceeds this, N (> 0; docs/gait.md)
   double search_speed_m_s = 0.05;   ///< searching motion along −n after the nominal swing, m/s (> 0)
@@ -70,6 +80,39 @@ struct GaitConfig {
   void validate() const;
 };
 
+/// The keys of a GaitConfig (base/fields.hpp), in the order of docs/gait.md.
+template <class Self, class V>
+  requires base::SectionOf<Self, GaitConfig>
+void visit_fields(Self& g, V&& v) {
+  v("gait_sequence", g.gait_sequence, base::names(model::kLegNames));
+  v("step_length_offset_m", g.step_length_offset_m);
+  v("step_height_m", g.step_height_m);
+  v("stability_margin_m", g.stability_margin_m);
+  v("t_move_com_s", g.t_move_com_s);
+  v("t_load_s", g.t_load_s);
+  v("t_swing_s", g.t_swing_s);
+  v("height_m", g.height_m);
+  v("touchdown_force_N", g.touchdown_force_N);
+  v("search_speed_m_s", g.search_speed_m_s);
+  v("search_limit_m", g.search_limit_m);
+  v("sigma_min_stop_m", g.sigma_min_stop_m);
+  v("load_from_touchdown_force", g.load_from_touchdown_force);
+  v("liftoff_clearance_m", g.liftoff_clearance_m);
+  v("liftoff_fraction", g.liftoff_fraction);
+  v("apex_fraction", g.apex_fraction);
+  v("approach_height_m", g.approach_height_m);
+  v("approach_fraction", g.approach_fraction);
+  v("region_area_tolerance_m2", g.region_area_tolerance_m2);
+  v("region_max_vertices", g.region_max_vertices);
+  v("region_margin_m", g.region_margin_m);
+  v("target_check_residual", g.target_check_residual);
+  v("target_move_fraction", g.target_move_fraction);
+  v("target_max_moves", g.target_max_moves);
+  v("height_correction", g.height_correction);
+  v("stand_recenter", g.stand_recenter);
+  v("reach_margin_m", g.reach_margin_m);
+}
+
 /// The estimator's view of the robot, once per tick. Never ground truth. Frames: W world (z up), B base.
 struct GaitInput {
   double time_s = 0.0;
@@ -105,9 +148,12 @@ struct GaitCounters {
 
 class StaticWalk {
  public:
-  /// Validates cc and gc. @throws std::invalid_argument naming the key.
-  explicit StaticWalk(const control::ControllerConfig& cc, const GaitConfig& gc = {},
-                      const model::HyqModel& m = model::HyqModel{});
+  /// cc and gc must be valid (validate()); cc, gc and m are held by reference and must outlive the walk
+  /// (temporaries are refused at compile time).
+  StaticWalk(const control::ControllerConfig& cc, const GaitConfig& gc, const model::HyqModel& m);
+  StaticWalk(control::ControllerConfig&&, const GaitConfig&, const model::HyqModel&) = delete;
+  StaticWalk(const control::ControllerConfig&, GaitConfig&&, const model::HyqModel&) = delete;
+  StaticWalk(const control::ControllerConfig&, const GaitConfig&, model::HyqModel&&) = delete;
 
   /// Stand where the robot is: desired CoM = in.com_W, base yaw kept, roll = pitch = 0; all legs in stance; no
   /// walk, no halt, no no-ground flag, counters cleared.
@@ -175,11 +221,11 @@ class StaticWalk {
   [[nodiscard]] static bool input_usable(const GaitInput& in) noexcept;
   [[nodiscard]] Vec3 contact_point_W(const GaitInput& in, int leg) const noexcept;
 
-  control::ControllerConfig cc_;
-  GaitConfig gc_;
-  model::HyqModel model_;
-  double mass_ = 0.0;
-  double f_max_default_ = 0.0;
+  const control::ControllerConfig& cc_;
+  const GaitConfig& gc_;
+  const model::HyqModel& model_;
+  const double mass_;
+  const double f_max_default_;  // f_max_mass_multiple · m
   control::GrfOptimizer check_qp_;
   control::GrfScene check_scene_{};
 

@@ -22,6 +22,8 @@
 //    is moved by joint 3·leg + j). Each body frame is the URDF link frame.
 #pragma once
 
+#include <steepwalk/base/fields.hpp>
+
 #include <Eigen/Core>
 
 #include <array>
@@ -40,6 +42,14 @@ inline constexpr double kStandardGravity = 9.81;             // m/s², the magni
 /// Leg order of every leg-indexed array and of JointVector.
 enum class Leg : int { kLF = 0, kRF = 1, kLH = 2, kRH = 3 };
 inline constexpr std::array<Leg, kNumLegs> kAllLegs{Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
+
+/// The spelling of each leg in configurations ("LF", "RF", "LH", "RH").
+inline constexpr std::array<base::Named<Leg>, kNumLegs> kLegNames{{
+    {Leg::kLF, "LF"},
+    {Leg::kRF, "RF"},
+    {Leg::kLH, "LH"},
+    {Leg::kRH, "RH"},
+}};
 
 /// "LF", "RF", "LH", "RH"; "?" for a value outside the enum.
 const char* leg_name(Leg leg) noexcept;

@@ -41,6 +41,7 @@
 // condition is never cleared by evidence from a tick that could not see the robot.
 #pragma once
 
+#include <steepwalk/base/fields.hpp>
 #include <steepwalk/faults.h>
 #include <steepwalk/model/hyq_model.hpp>
 
@@ -99,6 +100,27 @@ struct SafetyConfig {
   void validate() const;
 };
 
+/// The keys of a SafetyConfig (base/fields.hpp), in the order of docs/safety.md.
+template <class Self, class V>
+  requires base::SectionOf<Self, SafetyConfig>
+void visit_fields(Self& c, V&& v) {
+  v("max_roll_pitch_rad", c.max_roll_pitch_rad);
+  v("joint_limit_margin_rad", c.joint_limit_margin_rad);
+  v("joint_sensor_slack_rad", c.joint_sensor_slack_rad);
+  v("max_joint_speed_rad_s", c.max_joint_speed_rad_s);
+  v("max_joint_torque_Nm", c.max_joint_torque_Nm);
+  v("max_gyro_rad_s", c.max_gyro_rad_s);
+  v("max_acc_m_s2", c.max_acc_m_s2);
+  v("quat_norm_tolerance", c.quat_norm_tolerance);
+  v("max_sensor_gap_s", c.max_sensor_gap_s);
+  v("saturation_time_s", c.saturation_time_s);
+  v("slip_speed_m_s", c.slip_speed_m_s);
+  v("slip_time_s", c.slip_time_s);
+  v("contact_loss_time_s", c.contact_loss_time_s);
+  v("sensor_fault_ticks_to_latch", c.sensor_fault_ticks_to_latch);
+  v("recover_ticks", c.recover_ticks);
+}
+
 /// One tick's evidence. The monitor reads nothing else (no clock, no globals).
 struct SafetyInput {
   double time_s = 0.0;                  ///< sensor time (injected), s
@@ -136,11 +158,13 @@ struct SafetyCounters {
   std::uint64_t resets = 0;          ///< reset() calls
 };
 
-/// The monitor: config validated and joint limits copied at construction; check() once per tick.
+/// The monitor: joint limits read at construction; check() once per tick.
 class SafetyMonitor {
  public:
-  /// @throws std::invalid_argument from SafetyConfig::validate().
-  explicit SafetyMonitor(const SafetyConfig& config = {}, const model::HyqModel& model = model::HyqModel{});
+  /// config must be valid (SafetyConfig::validate()) and is held by reference (it must outlive the monitor;
+  /// temporaries are refused at compile time); the model's joint limits are read here.
+  SafetyMonitor(const SafetyConfig& config, const model::HyqModel& model);
+  SafetyMonitor(SafetyConfig&&, const model::HyqModel&) = delete;
 
   /// Checks one tick's evidence and returns the tick's level and faults. noexcept, allocation-free, bounded time.
   SafetyDecision check(const SafetyInput& in) noexcept;
@@ -170,7 +194,7 @@ class SafetyMonitor {
   [[nodiscard]] SafetyDecision compose() const noexcept;
   void set_level(Level level) noexcept;
 
-  SafetyConfig config_;
+  const SafetyConfig& config_;
   std::array<double, kNumJoints> q_lower_{};  // model joint limits, rad
   std::array<double, kNumJoints> q_upper_{};
 
