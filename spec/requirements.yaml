@@ -534,6 +534,26 @@ requirements:
       judged from the simulator's ground truth (travel ≥ 2.45 m, slip ≤ 2 cm per stance, tilt < 20°, drop < 0.15 m,
       ≥ 99.9 % of ticks kOk) with zero allocations over the whole walk; abi_misuse runs the C ABI over the same tick
     tests: [tick_walk, abi_misuse]
+  - id: SW-TICK-010
+    statement: >-
+      The defaults are the tested configuration: sw_create(NULL), sw_create_from_yaml("") and TickConfig{} give the
+      controller that the acceptance walks prove (the torque limits as hard QP rows among them), and every
+      acceptance walk creates its controller from the defaults plus only the options its scenario is about (the run
+      writes nothing else into the configuration). The paper's configuration is the preset `paper` (the torque
+      limits in the cost only, Table 1's swing PD without feed-forward, the paper's W), with a registered scenario
+      that asserts what it does in the 50° groove: it walks the 2.5 m without a slip or a fall, but RH_HAA stays
+      clamped at 150 N m for more than a second, the monitor's sustained-saturation rule degrades those ticks, and
+      the run fails its ≥ 99.9 % SW_OK criterion and nothing else.
+    source: >-
+      the library's default had been torque limits in the cost only, while the acceptance suite ran with the torque
+      rows: an integrator taking the defaults got a controller the suite had never proved
+    verification: >-
+      test — harness_stand the_torque_limit_mode_reaches_the_controller (the default run's configuration is empty);
+      the acceptance walks (groove50 seeds, substeps, flat2, uphill15, normal-error-18, groove60-limits-off) pass
+      with it; tick_walk walks the groove with TickModel's defaults; harness_accept_groove50-paper asserts the paper
+      preset's failure and its cause (RH_HAA saturation > 1 s, no other joint clamped, degraded ticks = saturation
+      ticks, every other criterion passes); tick_config checks the preset's values
+    tests: [harness_stand, tick_walk, harness_accept_groove50-paper, harness_accept_groove50_seed1, tick_config]
   - id: SW-TICK-002
     statement: >-
       The tick's configuration is one YAML document: optional top-level keys preset (default | paper), variant and

@@ -38,7 +38,10 @@ const std::string_view kGrooveUsage =
     "                      in the simulator and in the controller's model (sw_create model.torque_limit_model\n"
     "                      urdf | none | lever; --controller-yaml must then not have a model: section)\n"
     "  --torque-handling H rows | cost: the controller's torque limits as hard QP rows, or the paper's cost\n"
-    "                      only (default rows; --controller-yaml must then not have a controller: section)\n"
+    "                      only (default: the preset's, rows; --controller-yaml must then not have a controller:\n"
+    "                      section)\n"
+    "  --preset P          default | paper: the controller's configuration preset (default: the tested\n"
+    "                      configuration; paper: the paper's choices, docs/configuration.md)\n"
     "  --noise on|off      sensor noise of issue 4 (default on)\n"
     "  --seed N            seed of the simulator's noise (default 1)\n"
     "  --distance M        forward travel to walk, m (default 2.5; 0 = stand)\n"
@@ -53,7 +56,7 @@ const std::string_view kGrooveUsage =
     "  --com-offset X,Y,Z  truth: whole-robot CoM shift in the base frame, m (default 0,0,0)\n"
     "  --torque-lag S      truth: actuator torque-lag time constant, s (default 0.005)\n"
     "  --sensor-delay S    truth: sensor delay, s, whole ms (default 0)\n"
-    "  --controller-yaml F extra YAML for the controller's sw_create file (its text is copied in)\n"
+    "  --controller-yaml F extra YAML of the controller's configuration (its text is copied in)\n"
     "  --out DIR           output directory (default out/groove-50)\n"
     "  --no-report         do not run scripts/report/make_report.py\n"
     "  --quiet             no progress and no summary lines\n"
@@ -184,6 +187,10 @@ int run_groove_command(Args args) {
         o.torque_rows = false;
       else
         throw UsageError("--torque-handling expects rows or cost, got '" + std::string(v) + "'");
+    } else if (a == "--preset") {
+      const std::string v(value());
+      if (v != "default" && v != "paper") throw UsageError("--preset expects default or paper, got '" + v + "'");
+      o.preset = v;
     } else if (a == "--noise") {
       o.sensor_noise = parse_on_off(a, value());
     } else if (a == "--seed") {

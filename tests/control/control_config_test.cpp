@@ -48,7 +48,7 @@ BOOST_AUTO_TEST_CASE(defaults_are_table_1) {
   BOOST_TEST((c.regularization == Regularization::kTorqueMin));
   BOOST_TEST((c.friction_pyramid == FrictionPyramid::kCircumscribed));
   BOOST_TEST(c.walk_tangent_weight == 0.005);  // config.hpp: the −18° walk passes from 0.002 on
-  BOOST_TEST(!c.torque_limit_constraints);
+  BOOST_TEST(c.torque_limit_constraints);  // the tested configuration (the paper: the cost only, preset paper)
   BOOST_TEST(c.control_rate_hz == 1000.0);
   BOOST_TEST(c.wbc_rate_hz == 1000.0);
   BOOST_CHECK_NO_THROW(c.validate());

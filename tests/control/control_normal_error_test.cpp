@@ -260,6 +260,7 @@ BOOST_AUTO_TEST_CASE(walk_tangent_weight_penalises_the_along_walk_friction) {
   ControllerConfig cost_only;                // the same κ without the rows: W stays the paper's
   cost_only.regularization = Regularization::kForceNorm;
   cost_only.walk_tangent_weight = 0.5;
+  cost_only.torque_limit_constraints = false;
   WholeBodyController wbc(base, steepwalk::test::hyq());
   const ControlInput in = believed_input(wbc, -18.0 * kDeg);
   {

@@ -71,13 +71,16 @@ void groove_cycle(const char* name, const control::ControllerConfig& cc) {
 }
 }  // namespace
 
-// The paper's settings: torque limits handled by the cost only (the URDF's 150 N m clamp acts in the controller
-// and in the simulator; the saturated ticks are reported).
-BOOST_AUTO_TEST_CASE(groove_50_deg_one_gait_cycle) { groove_cycle("groove 50 deg, 50 s", control::ControllerConfig{}); }
-
-// The same with the torque limits as hard QP rows (ControllerConfig::torque_limit_constraints).
-BOOST_AUTO_TEST_CASE(groove_50_deg_one_gait_cycle_torque_rows) {
+// The paper's handling of the torque limits: the cost only (the URDF's 150 N m clamp acts in the controller and in
+// the simulator; the saturated ticks are reported).
+BOOST_AUTO_TEST_CASE(groove_50_deg_one_gait_cycle) {
   control::ControllerConfig cc;
-  cc.torque_limit_constraints = true;
+  cc.torque_limit_constraints = false;
+  groove_cycle("groove 50 deg, 50 s, torque limits in the cost", cc);
+}
+
+// The defaults: the torque limits as hard QP rows (ControllerConfig::torque_limit_constraints).
+BOOST_AUTO_TEST_CASE(groove_50_deg_one_gait_cycle_torque_rows) {
+  const control::ControllerConfig cc;
   groove_cycle("groove 50 deg, 50 s, torque-limit rows", cc);
 }

@@ -11,7 +11,7 @@ steepwalk_add_test(harness_unit
 steepwalk_add_test(harness_stand
   SOURCES harness_stand_test.cpp
   LIBS steepwalk::harness Boost::unit_test_framework
-  REQS SW-HARN-001 SW-HARN-012 SW-HARN-130
+  REQS SW-HARN-001 SW-HARN-012 SW-HARN-130 SW-TICK-010
   LABELS harness closed-loop
   TIMEOUT 300)
 

@@ -27,15 +27,17 @@ harness::RunResult stand(harness::TerrainKind terrain, double seconds, std::uint
   o.seed = seed;
   const harness::RunResult r = harness::run_walk(o);
   const harness::JudgeReport& g = r.judge;
-  std::printf("%s %.0f s seed %llu: pass %d end %s slip %.5f m drop %.5f m roll %.3f pitch %.3f deg ok %.5f "
-              "cone %.1f N (des %.1f N) feedback %.3f qp iters %.2f/%d kkt %.2e tick p50 %.1f us rtf %.1f\n",
-              harness::terrain_name(terrain), seconds, static_cast<unsigned long long>(seed), r.pass ? 1 : 0,
-              r.end_reason.c_str(), g.max_stance_slip_m, g.max_base_drop_m, g.max_abs_roll_deg, g.max_abs_pitch_deg,
-              g.ok_fraction, g.min_cone_margin_N, g.min_cone_margin_des_N, g.feedback_ratio, g.qp_iterations_mean,
-              g.qp_iterations_max, g.qp_kkt_max, g.tick_time.p50_us, r.realtime_factor);
+  std::printf(
+      "%s %.0f s seed %llu: pass %d end %s slip %.5f m drop %.5f m roll %.3f pitch %.3f deg ok %.5f "
+      "cone %.1f N (des %.1f N) feedback %.3f qp iters %.2f/%d kkt %.2e tick p50 %.1f us rtf %.1f\n",
+      harness::terrain_name(terrain), seconds, static_cast<unsigned long long>(seed), r.pass ? 1 : 0,
+      r.end_reason.c_str(), g.max_stance_slip_m, g.max_base_drop_m, g.max_abs_roll_deg, g.max_abs_pitch_deg,
+      g.ok_fraction, g.min_cone_margin_N, g.min_cone_margin_des_N, g.feedback_ratio, g.qp_iterations_mean,
+      g.qp_iterations_max, g.qp_kkt_max, g.tick_time.p50_us, r.realtime_factor);
   for (const harness::Criterion& c : g.criteria)
-    if (!c.pass) std::printf("  failed %s: %g %s %g (%s)\n", c.name.c_str(), c.value, c.relation.c_str(), c.threshold,
-                             c.detail.c_str());
+    if (!c.pass)
+      std::printf("  failed %s: %g %s %g (%s)\n", c.name.c_str(), c.value, c.relation.c_str(), c.threshold,
+                  c.detail.c_str());
   return r;
 }
 
@@ -52,7 +54,7 @@ void expect_stand_holds(const harness::RunResult& r, double seconds) {
   BOOST_TEST(!g.link_contact);
   BOOST_TEST(!g.safe_stop);
   BOOST_TEST(g.qp_uncertified == 0);
-  BOOST_TEST(g.min_cone_margin_N > 0.0);  // simulated forces strictly inside the true cone
+  BOOST_TEST(g.min_cone_margin_N > 0.0);                               // simulated forces strictly inside the true cone
   for (int k = 0; k < 4; ++k) BOOST_TEST(g.stances_per_foot[k] == 1);  // no foot ever lost contact
 }
 
@@ -109,7 +111,7 @@ BOOST_AUTO_TEST_CASE(a_controller_that_cannot_be_created_is_a_failed_run) {
 }
 
 // The controller knows the simulated actuators: run_walk writes the torque-limit mode into the controller's
-// sw_create file (model.torque_limit_model), and the clamp's limits (telemetry) follow it.
+// configuration (model.torque_limit_model, copied to controller.yaml), and nothing else the run does not change.
 BOOST_AUTO_TEST_CASE(the_torque_limit_mode_reaches_the_controller) {
   struct Case {
     harness::TorqueLimitMode mode;
@@ -128,12 +130,17 @@ BOOST_AUTO_TEST_CASE(the_torque_limit_mode_reaches_the_controller) {
     BOOST_TEST_CONTEXT("mode " << harness::torque_limit_name(c.mode)) {
       BOOST_TEST(r.pass);  // a stand holds in every mode
       std::ifstream f(std::filesystem::path(o.output_dir) / "controller.yaml");
-      BOOST_REQUIRE(f.good());  // torque rows are on by default, so the file exists in every mode
-      std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
       if (c.yaml != nullptr) {
-        BOOST_TEST(text.find(std::string("model:\n") + c.yaml + "\n") != std::string::npos, text);
+        BOOST_REQUIRE(f.good());
+        std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+        BOOST_TEST(text == std::string("model:\n") + c.yaml + "\n");  // nothing but what the run changes
+        BOOST_TEST(r.controller_config == text);
       } else {
-        BOOST_TEST(text.find("model:") == std::string::npos, text);  // the default (urdf) is not written
+        // The default (urdf) run changes nothing: the controller is the defaults (an empty configuration), and no
+        // file is written.
+        BOOST_TEST(!f.good());
+        BOOST_TEST(r.controller_config.empty());
+        BOOST_TEST(r.controller_config_path.empty());
       }
     }
   }

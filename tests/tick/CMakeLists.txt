@@ -2,7 +2,7 @@
 steepwalk_add_test(tick_config
   SOURCES tick_config_test.cpp
   LIBS steepwalk::tick steepwalk_testing
-  REQS SW-TICK-002 SW-BASE-001 SW-BASE-002 SW-CTRL-001 SW-CTRL-002
+  REQS SW-TICK-002 SW-TICK-010 SW-BASE-001 SW-BASE-002 SW-CTRL-001 SW-CTRL-002
   LABELS tick unit
   TIMEOUT 60)
 
@@ -10,6 +10,6 @@ steepwalk_add_test(tick_config
 steepwalk_add_test(tick_walk
   SOURCES tick_walk_test.cpp
   LIBS steepwalk::tick steepwalk::harness steepwalk_testing
-  REQS SW-TICK-001
+  REQS SW-TICK-001 SW-TICK-010
   LABELS tick acceptance
   TIMEOUT 600)

@@ -35,8 +35,8 @@ BOOST_AUTO_TEST_CASE(groove_50_walk_through_the_tick_api) {
   const double x0 = simulator.state().p_WB.x();
   const double z0 = simulator.state().p_WB.z();
 
-  // The controller: the configuration of the acceptance walks, built once.
-  const tick::TickModel m = tick::TickModel::from_yaml("controller:\n  torque_limit_constraints: true\n");
+  // The controller: the defaults (the configuration of the acceptance walks), built once.
+  const tick::TickModel m;
   tick::TickData d(m);
   tick::Terrain terrain;
   for (int leg = 0; leg < 4; ++leg) {

@@ -97,7 +97,10 @@ struct ControllerConfig {
   double walk_tangent_weight = 0.005;
   double f_min_N = 0.0;                   ///< default lower bound on each normal force, N (≥ 0)
   double f_max_mass_multiple = 10.0;      ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
-  bool torque_limit_constraints = false;  ///< add |τ_ff,i| ≤ τ_max(q) as hard QP rows (paper: off)
+  /// Add |τ_ff,i| ≤ torque_limit_row_fraction · τ_max(q) as hard QP rows. On by default: the acceptance walks run
+  /// with it, and with the paper's cost-only handling (Sec. 5.3, `preset: paper`) HyQ's lone hind HAA saturates at
+  /// 150 N m in the 50° groove and the walk stalls (docs/groove.md).
+  bool torque_limit_constraints = true;
   /// The torque rows bound |τ_ff,i| by this fraction of τ_max(q), (0, 1] (not in the paper): the commanded τ adds
   /// the joint PD and the actuator's lag and the model's errors to τ_ff, so rows at the limit itself leave the
   /// feedback no headroom and the clamp (and the monitor's sustained-saturation rule) would cut it.

@@ -15,7 +15,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace steepwalk::harness {
 namespace {
@@ -41,11 +40,31 @@ void check_options(const RunOptions& o) {
   finite_range(o.log_rate_hz, 1e-3, 1000.0, "log_rate_hz");
   if (o.substeps < 1 || o.substeps > 64) fail("substeps must be in [1, 64], got " + std::to_string(o.substeps));
   (void)abi_variant_name(o.variant);
+  if (o.preset != "default" && o.preset != "paper") fail("preset must be default or paper, got '" + o.preset + "'");
 }
 
 std::string status_text(std::int32_t s) {
   const char* n = sw_status_name(s);
   return n != nullptr ? n : std::to_string(s);
+}
+
+// The controller's configuration of a run: only what the run changes (an empty document is the defaults).
+std::string controller_yaml(const RunOptions& o) {
+  std::string y;
+  if (o.preset != "default") y += "preset: " + o.preset + "\n";
+  const std::string variant = abi_variant_name(o.variant);
+  if (variant != "wbc") y += "variant: " + variant + "\n";
+  // (a `controller:` or `model:` section of the extra YAML then must not repeat: the duplicate key is an error
+  // naming it)
+  if (o.torque_rows)
+    y += std::string("controller:\n  torque_limit_constraints: ") + (*o.torque_rows ? "true" : "false") + "\n";
+  // The controller knows the robot's actuators: the run's torque-limit mode is also its model's (section `model`,
+  // key torque_limit_model), so its torque rows, clamp and saturation flags bound what the actuators can deliver.
+  if (o.torque_limits != TorqueLimitMode::kOn)
+    y += std::string("model:\n  torque_limit_model: ") + (o.torque_limits == TorqueLimitMode::kOff ? "none" : "lever") +
+         "\n";
+  if (!o.controller_yaml.empty()) y += o.controller_yaml + (o.controller_yaml.back() == '\n' ? "" : "\n");
+  return y;
 }
 
 struct ControllerDeleter {
@@ -72,8 +91,8 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
   so.contact.mu_static = o.mu_sim;
   so.contact.mu_kinetic = o.mu_sim;
   so.torque_limits = o.torque_limits != TorqueLimitMode::kOff;
-  so.torque_limit_model =
-      o.torque_limits == TorqueLimitMode::kLever ? model::TorqueLimitModel::kLeverArm : model::TorqueLimitModel::kUrdfConstant;
+  so.torque_limit_model = o.torque_limits == TorqueLimitMode::kLever ? model::TorqueLimitModel::kLeverArm
+                                                                     : model::TorqueLimitModel::kUrdfConstant;
   so.torque_lag_s = o.truth.torque_lag_s;
   so.sensors.enabled = o.sensor_noise;
   so.sensors.delay_ticks = static_cast<int>(std::lround(o.truth.sensor_delay_s / so.control_period_s));
@@ -90,7 +109,6 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
   const double start_x = simulator.state().p_WB.x();
 
   // ---- output files ----
-  std::string config_path;
   if (!o.output_dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.output_dir, ec);
@@ -99,46 +117,23 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
     res.controller_log_path = (std::filesystem::path(o.output_dir) / "controller.csv").string();
     res.sim_log_path = (std::filesystem::path(o.output_dir) / "sim.csv").string();
   }
-  const std::string variant = abi_variant_name(o.variant);
-  // The controller knows the robot's actuators: the run's torque-limit mode is also its model's (section `model`,
-  // key torque_limit_model), so its torque rows, clamp and saturation flags bound what the actuators can deliver.
-  const char* controller_limits = o.torque_limits == TorqueLimitMode::kOff     ? "none"
-                                  : o.torque_limits == TorqueLimitMode::kLever ? "lever"
-                                                                               : "urdf";
-  const bool custom_config =
-      variant != "wbc" || !o.controller_yaml.empty() || o.torque_rows || o.torque_limits != TorqueLimitMode::kOn;
-  std::filesystem::path temp_config;
-  if (custom_config) {
-    const std::filesystem::path p =
-        o.output_dir.empty()
-            ? std::filesystem::temp_directory_path() / ("steepwalk-controller-" + std::to_string(::getpid()) + ".yaml")
-            : std::filesystem::path(o.output_dir) / "controller.yaml";
-    std::ofstream f(p);
-    if (!f) fail("cannot write the controller configuration '" + p.string() + "'");
-    f << "# controller options of this run (steepwalk groove)\n";
-    if (variant != "wbc") f << "variant: " << variant << "\n";
-    // (a `controller:` section of the extra YAML then must not repeat: the duplicate key is an error naming it)
-    if (o.torque_rows) f << "controller:\n  torque_limit_constraints: true\n";
-    if (o.torque_limits != TorqueLimitMode::kOn) f << "model:\n  torque_limit_model: " << controller_limits << "\n";
-    if (!o.controller_yaml.empty()) f << o.controller_yaml << (o.controller_yaml.back() == '\n' ? "" : "\n");
-    f.close();
-    config_path = p.string();
-    if (o.output_dir.empty()) temp_config = p;
-  }
-  if (!custom_config && !o.output_dir.empty()) {
+  res.controller_config = controller_yaml(o);
+  if (!o.output_dir.empty()) {
+    const std::filesystem::path p = std::filesystem::path(o.output_dir) / "controller.yaml";
     std::error_code ec;  // a controller.yaml of an earlier run in the same directory would mislead
-    std::filesystem::remove(std::filesystem::path(o.output_dir) / "controller.yaml", ec);
+    std::filesystem::remove(p, ec);
+    if (!res.controller_config.empty()) {
+      std::ofstream f(p);
+      if (!f) fail("cannot write the controller configuration '" + p.string() + "'");
+      f << res.controller_config;
+      res.controller_config_path = p.string();
+    }
   }
-  res.controller_config_path = config_path;
 
   // ---- the controller, through the C ABI only ----
   char error[512] = {0};
   std::unique_ptr<sw_controller, ControllerDeleter> controller(
-      sw_create(config_path.empty() ? nullptr : config_path.c_str(), error, sizeof error));
-  if (!temp_config.empty()) {
-    std::error_code ec;
-    std::filesystem::remove(temp_config, ec);
-  }
+      sw_create_from_yaml(res.controller_config.c_str(), error, sizeof error));
 
   const sw_terrain assumed = assumed_terrain(simulator, o);
   for (int k = 0; k < kNumLegs; ++k)
@@ -245,7 +240,8 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
     if (!event.empty() && t - t_event >= o.linger_s) break;
     if (event.empty() && o.distance_m > 0.0 && walk_accepted) {
       const double travel = truth_now.base_pos_W.x() - start_x;
-      const bool reached = travel >= o.distance_m || (cs.have_telemetry && cs.telemetry.distance_walked_m >= o.distance_m);
+      const bool reached =
+          travel >= o.distance_m || (cs.have_telemetry && cs.telemetry.distance_walked_m >= o.distance_m);
       if (reached && t_reached < 0.0) t_reached = t;
       if (t_reached >= 0.0) {
         if (cs.command.phase == SW_PHASE_STAND) {

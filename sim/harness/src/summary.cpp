@@ -264,6 +264,7 @@ std::string summary_json(const RunResult& r) {
   }
 
   j.begin_object("controller");
+  j.string("config_yaml", r.controller_config);
   j.string("config_path", r.controller_config_path);
   j.string("error", r.controller_error);
   j.string("terrain_status", status_name(r.terrain_status));
@@ -280,7 +281,8 @@ std::string summary_json(const RunResult& r) {
   j.number("mu_sim", o.mu_sim);
   j.number("mu_ctrl", o.mu_ctrl);
   j.string("torque_limits", torque_limit_name(o.torque_limits));
-  j.string("torque_handling", o.torque_rows ? "rows" : "cost");
+  j.string("preset", o.preset);
+  j.string("torque_handling", !o.torque_rows ? "preset" : (*o.torque_rows ? "rows" : "cost"));
   j.boolean("sensor_noise", o.sensor_noise);
   j.integer("seed", static_cast<long long>(o.seed));
   j.number("distance_m", o.distance_m);

@@ -55,10 +55,15 @@ add_test(NAME harness_accept_normal-error-18 COMMAND harness_acceptance_build_on
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 steepwalk_test_properties(harness_accept_normal-error-18 REQS SW-HARN-001 SW-HARN-120 SW-CTRL-121
                           LABELS acceptance ENV "STEEPWALK_ACCEPT=normal-error-18" TIMEOUT 900)
+# The paper's configuration (preset: paper): a registered known failure, asserted with its cause (SW-TICK-010).
+add_test(NAME harness_accept_groove50-paper COMMAND harness_acceptance_build_only
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+steepwalk_test_properties(harness_accept_groove50-paper REQS SW-HARN-001 SW-TICK-010 LABELS acceptance
+                          ENV "STEEPWALK_ACCEPT=groove50-paper" TIMEOUT 900)
 foreach(seed 1 2 3 4 5 6 7 8 9 10)
   add_test(NAME harness_accept_groove50_seed${seed} COMMAND harness_acceptance_build_only
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  steepwalk_test_properties(harness_accept_groove50_seed${seed} REQS SW-HARN-001 SW-HARN-014 SW-HARN-100
+  steepwalk_test_properties(harness_accept_groove50_seed${seed} REQS SW-HARN-001 SW-HARN-014 SW-HARN-100 SW-TICK-010
                             LABELS acceptance
                             ENV "STEEPWALK_ACCEPT=groove50;STEEPWALK_ACCEPT_SEED=${seed}" TIMEOUT 900)
 endforeach()

@@ -37,13 +37,14 @@ harness::RunResult run(const harness::RunOptions& o, const std::string& label) {
   if (opt.output_dir.empty()) opt.output_dir = "acceptance-out/" + label;
   const harness::RunResult r = harness::run_walk(opt);
   const harness::JudgeReport& g = r.judge;
-  std::printf("%s: pass %d end %s travel %.3f m (est %.3f) slip %.4f m fell %d (t %.1f s, %s) first slip > 2 cm "
-              "%.1f s link %d safe %d ok %.5f qp uncertified %ld cone %.1f N (des %.1f N) feedback %.3f sim %.0f s "
-              "rtf %.1f\n",
-              label.c_str(), r.pass ? 1 : 0, r.end_reason.c_str(), g.distance_m, r.distance_est_m,
-              g.max_stance_slip_m, g.fell ? 1 : 0, g.fall_time_s, g.fall_reason.c_str(), g.first_slip_violation_s,
-              g.link_contact ? 1 : 0, g.safe_stop ? 1 : 0, g.ok_fraction, g.qp_uncertified, g.min_cone_margin_N,
-              g.min_cone_margin_des_N, g.feedback_ratio, r.sim_s, r.realtime_factor);
+  std::printf(
+      "%s: pass %d end %s travel %.3f m (est %.3f) slip %.4f m fell %d (t %.1f s, %s) first slip > 2 cm "
+      "%.1f s link %d safe %d ok %.5f qp uncertified %ld cone %.1f N (des %.1f N) feedback %.3f sim %.0f s "
+      "rtf %.1f\n",
+      label.c_str(), r.pass ? 1 : 0, r.end_reason.c_str(), g.distance_m, r.distance_est_m, g.max_stance_slip_m,
+      g.fell ? 1 : 0, g.fall_time_s, g.fall_reason.c_str(), g.first_slip_violation_s, g.link_contact ? 1 : 0,
+      g.safe_stop ? 1 : 0, g.ok_fraction, g.qp_uncertified, g.min_cone_margin_N, g.min_cone_margin_des_N,
+      g.feedback_ratio, r.sim_s, r.realtime_factor);
   for (const harness::Criterion& c : g.criteria)
     if (!c.pass)
       std::printf("  failed %s: %g %s %g (%s)\n", c.name.c_str(), c.value, c.relation.c_str(), c.threshold,
@@ -155,6 +156,37 @@ BOOST_AUTO_TEST_CASE(groove_60_and_torque_limits) {
   }
 }
 
+// The paper's configuration (preset: paper — the torque limits in the cost only, Table 1's swing PD) in the 50°
+// groove: a registered known failure (SW-TICK-010). It walks the distance without a slip or a fall, but the cost
+// W_τ does not keep the lone hind HAA of the three-foot stances within 150 N m: RH_HAA is clamped for seconds, the
+// safety monitor's sustained-saturation rule degrades those ticks, and the run misses ≥ 99.9 % SW_OK. The defaults
+// (torque rows) walk the same groove with every tick SW_OK (groove50 seeds 1–10).
+BOOST_AUTO_TEST_CASE(paper_preset_saturates_the_hind_haa) {
+  if (scenario() != "groove50-paper") return;
+  harness::RunOptions o = groove();
+  o.preset = "paper";
+  const harness::RunResult r = run(o, "groove50-paper");
+  const harness::JudgeReport& g = r.judge;
+  BOOST_TEST(r.walk_status == SW_OK);
+  BOOST_TEST(!r.pass);
+  for (const harness::Criterion& c : g.criteria)
+    BOOST_TEST(c.pass == (c.name != "ok_fraction"), c.name + ": " + c.detail);  // only the SW_OK share fails
+  BOOST_TEST(g.distance_m >= 2.45);
+  BOOST_TEST(g.max_stance_slip_m <= 0.02);
+  BOOST_TEST(g.ok_fraction < 0.999);
+  BOOST_TEST(g.ok_fraction > 0.99);
+  // The cause: RH_HAA (joint 9) at its limit for more than a second, no other joint clamped, and every degraded
+  // tick a sustained-saturation tick.
+  constexpr int kRhHaa = 9;
+  constexpr int kSaturationBit = 5;  // SW_FAULT_TORQUE_SATURATION
+  BOOST_TEST(g.saturation_s[kRhHaa] > 1.0);
+  for (int j = 0; j < 12; ++j)
+    if (j != kRhHaa) BOOST_TEST(g.saturation_s[static_cast<std::size_t>(j)] == 0.0, "joint " << j);
+  BOOST_TEST(g.fault_ticks[kSaturationBit] > 0);
+  BOOST_TEST(g.status_degraded == g.fault_ticks[kSaturationBit]);
+  BOOST_TEST(g.status_safe_stop == 0);
+}
+
 // A single 50° slope with μ = 1: no static stand exists (Sec. 2). The controller must see it from the wrench
 // residual (not the QP status) and go to a defined safe behaviour.
 BOOST_AUTO_TEST_CASE(single_slope_50_is_detected) {
@@ -175,7 +207,7 @@ BOOST_AUTO_TEST_CASE(single_slope_50_is_detected) {
   BOOST_TEST_MESSAGE("slope50: start tilt " << r.start_tilt_rad * 180.0 / std::acos(-1.0) << " deg, end "
                                             << r.end_reason);
   BOOST_TEST(r.start_tilt_rad * 180.0 / std::acos(-1.0) < 30.0);  // within the controller's attitude bound
-  constexpr int kWrenchResidualBit = 7;  // SW_FAULT_WRENCH_RESIDUAL
+  constexpr int kWrenchResidualBit = 7;                           // SW_FAULT_WRENCH_RESIDUAL
   BOOST_TEST(g.fault_ticks[kWrenchResidualBit] > 0);
   BOOST_TEST((g.status_degraded > 0 || g.safe_stop));
   BOOST_TEST(!r.pass);

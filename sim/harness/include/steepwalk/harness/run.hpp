@@ -7,8 +7,9 @@
 //     simulator (wall μ, torque limits on/off/lever, torque lag, sensor noise and delay, seed), and starts it in
 //     the stand pose of the terrain (groove: every foot on its wall; flat: the default stand; slopes: base level,
 //     feet placed by IK on the plane) with the actuators already delivering the torques that hold that stand;
-//  2. creates the controller (sw_create; a YAML file in the output directory, or a temporary one, when the
-//     variant or extra controller options are not the defaults, NULL otherwise), gives it the operator's terrain
+//  2. creates the controller (sw_create_from_yaml with only what the run changes: the preset, the variant, the
+//     torque handling, the model's torque limits, the extra YAML; an empty document is the defaults, the tested
+//     configuration; a copy goes to the output directory as controller.yaml), gives it the operator's terrain
 //     (sw_set_terrain: the normal of the surface under each foot from the terrain geometry, rotated by the
 //     configured normal error, and the controller's μ) and the walk (sw_walk; SW_ERR_NOT_READY from a controller
 //     without a gait is tolerated: the robot then stands for the whole max time);
@@ -26,6 +27,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace steepwalk::harness {
@@ -57,10 +59,14 @@ struct RunOptions {
   double mu_sim = 1.0;              ///< friction of the simulated terrain (static = kinetic)
   double mu_ctrl = 0.5;             ///< friction coefficient given to the controller (sw_terrain.mu)
   TorqueLimitMode torque_limits = TorqueLimitMode::kOn;
-  /// The controller's handling of the joint-torque limits: true = hard rows of the GRF QP (controller key
-  /// torque_limit_constraints; the default of the groove runs: with the paper's cost-only handling HyQ's lone hind
-  /// HAA saturates at 150 N m at 50°, docs/groove.md); false = the paper's cost only (W_τ).
-  bool torque_rows = true;
+  /// The controller's configuration preset (sw_create's `preset:`): "default", the tested configuration, or
+  /// "paper", the paper's choices (docs/configuration.md).
+  std::string preset = "default";
+  /// The controller's handling of the joint-torque limits, when the run sets it: true = hard rows of the GRF QP
+  /// (controller key torque_limit_constraints; the default configuration's: with the paper's cost-only handling
+  /// HyQ's lone hind HAA saturates at 150 N m at 50°, docs/groove.md); false = the paper's cost only (W_τ).
+  /// Unset: the preset's.
+  std::optional<bool> torque_rows;
   bool sensor_noise = true;         ///< issue 4's default noise levels
   std::uint64_t seed = 1;
   double distance_m = 2.5;          ///< sw_walk(distance); 0: stand only
@@ -68,8 +74,8 @@ struct RunOptions {
   double settle_s = 2.0;            ///< standing time after the travel is reached before the run ends
   double linger_s = 1.0;            ///< time simulated after a fall or a safe stop before the run ends
   std::string variant = "wbc";      ///< wbc | high-gain-pd | flat-normals | gravity-comp: the YAML's `variant:`
-  /// Extra top-level YAML of the sw_create file (docs/configuration.md), e.g.
-  /// "controller:\n  torque_limit_constraints: true".
+  /// Extra top-level YAML of the controller's configuration (docs/configuration.md), e.g.
+  /// "controller:\n  mu: 0.6".
   std::string controller_yaml;
   double normal_error_deg = 0.0;    ///< rotation of the controller's normals about the groove axis
   NormalErrorMode normal_error_mode = NormalErrorMode::kSteeper;
@@ -112,7 +118,8 @@ struct RunResult {
   std::int32_t terrain_status = SW_OK;  ///< sw_set_terrain's return
   std::int32_t walk_status = SW_OK;     ///< sw_walk's return (SW_ERR_NOT_READY: no gait; the robot stood)
   std::string controller_error;     ///< sw_create's message when it failed
-  std::string controller_config_path;  ///< the YAML given to sw_create ("" = built-in defaults)
+  std::string controller_config;       ///< the YAML given to sw_create_from_yaml ("" = the defaults)
+  std::string controller_config_path;  ///< its copy in the output directory ("" when none was written)
   bool have_counters = false;
   sw_counters counters{};
   std::array<std::string, SW_NUM_FAULT_BITS> fault_names{};  ///< sw_fault_name(1 << k)
