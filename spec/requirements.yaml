@@ -286,6 +286,22 @@ requirements:
 
   # Requirements of steepwalk::model (HyQ model), drafted by helper "model" for the merge into spec/requirements.yaml.
   # Reference data: shared/hyq/hyq_model.yaml (source keys S1, S2, D: PROVENANCE.md). Tests read it at run time.
+  - id: SW-MODEL-020
+    statement: >-
+      HyqModel is immutable: no query changes it (no memo, no mutable member), so one instance is shared by const
+      reference between modules and threads. HyqModel::leg_kinematics() / kinematics() compute a leg's (the
+      robot's) frames, foot centre and Jacobian, gravity torques and CoM once; the queries on a LegKinematics
+      (contact point, contact Jacobian, gravity torques, CoM) and the q-based queries return the same numbers bit for
+      bit. sigma_min_at_least(J, s) decides σ_min(J) ≥ s with a 3×3 Cholesky test instead of an eigen-solve, in
+      agreement with jacobian_sigma_min away from the boundary.
+    source: >-
+      STYLE.md "immutable model, preallocated workspace"; the memo of the last leg frames made the model unsafe to
+      share and every module copied it
+    verification: >-
+      test — model_kinematics shared_kinematics_equal_the_q_based_queries_bit_for_bit (random q and orientation;
+      the CoM also against an independent sum over body_poses) and sigma_min_at_least_agrees_with_the_smallest_
+      singular_value (random configurations and thresholds, NaN, a rank-deficient J)
+    tests: [model_kinematics]
   - id: SW-MODEL-001
     statement: >-
       HyqModel computes the pose in the base frame B of every body (trunk, and per leg hipassembly, upperleg,
@@ -554,6 +570,21 @@ requirements:
       preset's failure and its cause (RH_HAA saturation > 1 s, no other joint clamped, degraded ticks = saturation
       ticks, every other criterion passes); tick_config checks the preset's values
     tests: [harness_stand, tick_walk, harness_accept_groove50-paper, harness_accept_groove50_seed1, tick_config]
+  - id: SW-TICK-003
+    statement: >-
+      Each tick computes the kinematics of the measured configuration once, at its start, into TickData
+      (model::RobotKinematics: every leg's link frames, joint axes, foot centre and foot Jacobian, the leg gravity
+      torques for the IMU's gravity direction, the whole-robot CoM), and the state estimator and the whole-body
+      controller read them instead of re-deriving the frames; a module given kinematics of another configuration
+      recomputes its own and counts it (kinematics_mismatches).
+    source: >-
+      about 50 leg-kinematics calls per tick had re-derived the same frames (docs/performance.md); the model's memo of
+      the last frames was mutable state in a model documented as immutable
+    verification: >-
+      test — tick_walk: over the whole 2.5 m groove walk neither the estimator nor the controller counted a
+      mismatch (every tick's shared kinematics were theirs); model_kinematics: the shared kinematics equal the
+      q-based queries bit for bit (SW-MODEL-020)
+    tests: [tick_walk, model_kinematics]
   - id: SW-TICK-002
     statement: >-
       The tick's configuration is one YAML document: optional top-level keys preset (default | paper), variant and

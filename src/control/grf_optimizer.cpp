@@ -146,23 +146,43 @@ void GrfOptimizer::reset() noexcept {
   dense_->reset();
 }
 
-void GrfOptimizer::build(const GrfScene& scene) noexcept {
-  const int c = std::clamp(scene.num_contacts, 0, kMaxContacts);
-  n_ = 3 * c;
-  m_ = kRowsPerContact * c;
-  m_full_ = settings_.torque_limit_constraints ? (kRowsPerContact + kTorqueRowsPerContact) * c : m_;
-
-  // Eq. 5: A = [I … I; [p_com,1×] … [p_com,c×]], p_com,i from the CoM to the contact point (W).
-  A_.resize(6, n_);
+void GrfOptimizer::set_layout(int c) noexcept {
+  const int n = 3 * c;
+  const int m = kRowsPerContact * c;
+  const int m_full = settings_.torque_limit_constraints ? (kRowsPerContact + kTorqueRowsPerContact) * c : m;
+  if (n == n_ && m_full == m_full_ && layout_valid_) return;
+  // Everything outside the per-contact blocks is zero for a layout; build() writes only the blocks.
+  n_ = n;
+  m_ = m;
+  m_full_ = m_full;
+  layout_valid_ = true;
+  A_.setZero(6, n_);
+  for (int i = 0; i < c; ++i) A_.block<3, 3>(0, 3 * i).setIdentity();
   W_.setZero(n_, n_);
   C_.setZero(m_full_, n_);
   lo_.resize(m_full_);
   hi_.resize(m_full_);
+  H_.resize(n_, n_);
+  g_.resize(n_);
+  xlo_.setConstant(n_, -kInf);
+  xhi_.setConstant(n_, kInf);
+}
+
+void GrfOptimizer::build(const GrfScene& scene) noexcept {
+  const int c = std::clamp(scene.num_contacts, 0, kMaxContacts);
+  set_layout(c);
+
+  // Eq. 5: A = [I … I; [p_com,1×] … [p_com,c×]], p_com,i from the CoM to the contact point (W).
+  const Vec3 S_f = settings_.wrench_weights.head<3>();
+  const Vec3 S_m = settings_.wrench_weights.tail<3>();
+  std::array<Mat3, kMaxContacts> P;    // [p_com,i×]
+  std::array<Mat3, kMaxContacts> SmP;  // S_m [p_com,i×]
   for (int i = 0; i < c; ++i) {
     const GrfContact& k = scene.contacts[static_cast<std::size_t>(i)];
     const std::size_t ui = static_cast<std::size_t>(i);
-    A_.block<3, 3>(0, 3 * i).setIdentity();
-    A_.block<3, 3>(3, 3 * i) = skew(k.p_com_W);
+    P[ui] = skew(k.p_com_W);
+    SmP[ui] = S_m.asDiagonal() * P[ui];
+    A_.block<3, 3>(3, 3 * i) = P[ui];
 
     Vec3& t1 = t1_[ui];
     Vec3& t2 = t2_[ui];
@@ -171,10 +191,9 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
     mu_eff_[ui] = mu;
 
     // Regulariser W of eq. 6, block-diagonal in the contacts.
-    auto Wi = W_.block<3, 3>(3 * i, 3 * i);
+    Mat3 Wi = Mat3::Identity();  // kForceNorm
     switch (settings_.regularization) {
       case Regularization::kForceNorm:
-        Wi.setIdentity();
         break;
       case Regularization::kTorqueMin:
         // Sec. 5.3: W = J_c Sᵀ W_τ S J_cᵀ; leg i's joint columns of J_c are jacobian_W, so the block is J W_τ Jᵀ.
@@ -197,6 +216,7 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
     // only torque protection (Sec. 5.3) and stays as the paper has it.
     if (settings_.walk_tangent_weight > 0.0 && settings_.torque_limit_constraints)
       Wi.noalias() += settings_.walk_tangent_weight * (t1 * t1.transpose());
+    W_.block<3, 3>(3 * i, 3 * i) = Wi;
 
     // Eq. 7–8 in the row layout of shared/qp/grf-groove-dev.qp: the ≥ 0 rows of eq. 8 negated to ≤ 0.
     const int r = kRowsPerContact * i;
@@ -219,22 +239,28 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
     }
   }
 
-  // Eq. 6 expanded: H = 2(AᵀS_wA + αW), g = −2AᵀS_w b (the constant bᵀS_w b is dropped).
-  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxVariables> SA = settings_.wrench_weights.asDiagonal() * A_;
-  H_.resize(n_, n_);
-  H_.noalias() = 2.0 * A_.transpose().lazyProduct(SA);
-  H_.noalias() += (2.0 * settings_.alpha) * W_;
-  // Symmetrise exactly: the solver checks symmetry and the products above are symmetric only up to rounding.
-  for (int a = 0; a < n_; ++a)
-    for (int bcol = a + 1; bcol < n_; ++bcol) {
-      const double v = 0.5 * (H_(a, bcol) + H_(bcol, a));
-      H_(a, bcol) = v;
-      H_(bcol, a) = v;
+  // Eq. 6 expanded, H = 2(AᵀS_wA + αW) and g = −2AᵀS_w b (the constant bᵀS_w b dropped), block by block: A's force
+  // rows are identities, so H_ij = 2(S_f + [p_i×]ᵀ S_m [p_j×] + α W_i δ_ij) and g_i = −2(S_f b_f + [p_i×]ᵀ S_m b_m).
+  // H_ji is written as H_ijᵀ and each diagonal block symmetrised, so H is exactly symmetric (the solver checks it).
+  const Vec3 Sb_f = S_f.cwiseProduct(scene.b.head<3>());
+  const Vec3 Sb_m = S_m.cwiseProduct(scene.b.tail<3>());
+  const double two_alpha = 2.0 * settings_.alpha;
+  for (int i = 0; i < c; ++i) {
+    const std::size_t ui = static_cast<std::size_t>(i);
+    for (int j = i; j < c; ++j) {
+      Mat3 Hij = 2.0 * (P[ui].transpose() * SmP[static_cast<std::size_t>(j)]);
+      Hij.diagonal() += 2.0 * S_f;
+      if (j == i) {
+        Hij.noalias() += two_alpha * W_.block<3, 3>(3 * i, 3 * i);
+        const Mat3 sym = 0.5 * (Hij + Hij.transpose());
+        H_.block<3, 3>(3 * i, 3 * i) = sym;
+      } else {
+        H_.block<3, 3>(3 * i, 3 * j) = Hij;
+        H_.block<3, 3>(3 * j, 3 * i) = Hij.transpose();
+      }
     }
-  g_.resize(n_);
-  g_.noalias() = -2.0 * SA.transpose().lazyProduct(scene.b);
-  xlo_.setConstant(n_, -kInf);
-  xhi_.setConstant(n_, kInf);
+    g_.segment<3>(3 * i) = -2.0 * (Sb_f + P[ui].transpose() * Sb_m);
+  }
 }
 
 qp::ProblemView GrfOptimizer::problem() const noexcept {
@@ -248,7 +274,7 @@ qp::ProblemView GrfOptimizer::problem_with_torque_rows() const noexcept {
 const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noexcept {
   result_ = GrfResult{};
   if (scene.num_contacts < 1 || scene.num_contacts > kMaxContacts) {
-    n_ = m_ = m_full_ = 0;
+    set_layout(0);
     result_.qp_status = qp::Status::kInvalidInput;
     return result_;
   }

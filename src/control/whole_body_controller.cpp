@@ -147,7 +147,25 @@ void WholeBodyController::damping_only(const ControlInput& in, ControlOutput& ou
   ++counters_.invalid_inputs;
 }
 
-void WholeBodyController::solve_grf(const ControlInput& in, const CentroidalState& state, ControlOutput& out) noexcept {
+Mat3 WholeBodyController::contact_jacobian_W(const ControlInput& in, const model::RobotKinematics& kin,
+                                             int leg) const noexcept {
+  const std::size_t u = static_cast<std::size_t>(leg);
+  return in.R_WB * model_.contact_jacobian_B(kin.legs[u], in.R_WB.transpose() * in.normal_W[u]);
+}
+
+const model::RobotKinematics& WholeBodyController::kinematics_of(const ControlInput& in,
+                                                                 const model::RobotKinematics* given) noexcept {
+  const Vec3 gravity_B = in.R_WB.transpose() * kGravityW;
+  // The invariant of a shared RobotKinematics: it is this input's (q and the gravity direction of R_WB, bit for
+  // bit); otherwise the controller computes its own (counted).
+  if (given != nullptr && given->q == in.q && given->gravity_B == gravity_B) return *given;
+  if (given != nullptr) ++counters_.kinematics_mismatches;
+  model_.kinematics(in.q, gravity_B, kin_);
+  return kin_;
+}
+
+void WholeBodyController::solve_grf(const ControlInput& in, const model::RobotKinematics& kin,
+                                    const CentroidalState& state, ControlOutput& out) noexcept {
   const Mat3& R = in.R_WB;
   int c = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -156,18 +174,17 @@ void WholeBodyController::solve_grf(const ControlInput& in, const CentroidalStat
     const Leg l = static_cast<Leg>(leg);
     const Vec3 q_leg = leg_vec(in.q, leg);
     GrfContact& k = scene_.contacts[static_cast<std::size_t>(c)];
-    const Vec3 contact_B = model_.contact_point(l, q_leg, R.transpose() * in.normal_W[u]);
+    const Vec3 contact_B = model_.contact_point(kin.legs[u], R.transpose() * in.normal_W[u]);
     k.p_com_W = R * (contact_B - com_offset_B_);  // eq. 5: contact point (sphere centre − r·n) minus the CoM
     k.normal_W = in.normal_W[u];
     k.mu = in.mu[u];
     k.f_min_N = in.f_min_N[u];
     k.f_max_N = in.f_max_N[u];
-    k.jacobian_W = model_.contact_jacobian(l, in.q, R, in.normal_W[u]).block<3, 3>(0, 6 + 3 * leg);
+    k.jacobian_W = contact_jacobian_W(in, kin, leg);
     jacobian_W_[u] = k.jacobian_W;
     if (config_.torque_limit_constraints)
       k.tau_max_Nm = config_.torque_limit_row_fraction * model_.torque_limits(l, q_leg);
-    k.tau_offset_Nm =
-        config_.stance_leg_gravity ? model_.leg_gravity_torques(l, q_leg, R.transpose() * kGravityW) : Vec3::Zero();
+    k.tau_offset_Nm = config_.stance_leg_gravity ? kin.gravity_torques[u] : Vec3::Zero();
     scene_leg_[static_cast<std::size_t>(c)] = leg;
     ++c;
   }
@@ -273,7 +290,15 @@ void WholeBodyController::protect(const ControlInput& in, ControlOutput& out) no
   have_prev_tau_ = true;
 }
 
-void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) noexcept {
+void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) noexcept { compute(in, nullptr, out); }
+
+void WholeBodyController::compute(const ControlInput& in, const model::RobotKinematics& kinematics,
+                                  ControlOutput& out) noexcept {
+  compute(in, &kinematics, out);
+}
+
+void WholeBodyController::compute(const ControlInput& in, const model::RobotKinematics* kinematics,
+                                  ControlOutput& out) noexcept {
   out = ControlOutput{};
   ++counters_.ticks;
   if (!check_input(in)) {
@@ -281,6 +306,7 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
     return;
   }
   const Mat3& R = in.R_WB;
+  const model::RobotKinematics& kin = kinematics_of(in, kinematics);
 
   // CoM state from the base state: the CoM is the fixed point Bx_com of the base (the paper's x_com-base, Sec. 2.2).
   CentroidalState state;
@@ -295,8 +321,7 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
   std::array<bool, kNumLegs> entered_stance{};  // a swing leg touched down this tick (not the first tick)
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::size_t u = static_cast<std::size_t>(leg);
-    if (in.stance[u] && (!have_prev_stance_ || !prev_stance_[u]))
-      anchor_W_[u] = in.base_pos_W + R * model_.foot_position(static_cast<Leg>(leg), leg_vec(in.q, leg));
+    if (in.stance[u] && (!have_prev_stance_ || !prev_stance_[u])) anchor_W_[u] = in.base_pos_W + R * kin.legs[u].foot_B;
     entered_stance[u] = in.stance[u] && have_prev_stance_ && !prev_stance_[u];
     if (!have_prev_stance_) entry_age_s_[u] = config_.stance_entry_blend_s;  // no blend at the first tick
     if (!in.stance[u]) have_certified_[u] = false;
@@ -314,7 +339,7 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
   wbc_phase_ += config_.wbc_rate_hz / config_.control_rate_hz;
 
   if (run_wbc) {
-    solve_grf(in, state, out);
+    solve_grf(in, kin, state, out);
     last_wbc_ = out;
   } else {
     out.wrench_desired = last_wbc_.wrench_desired;
@@ -336,7 +361,6 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
   }
 
   // Eq. 9–10 per leg.
-  const Vec3 gravity_B = R.transpose() * kGravityW;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::size_t u = static_cast<std::size_t>(leg);
     const Leg l = static_cast<Leg>(leg);
@@ -347,9 +371,9 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
       // Eq. 9: τ_ff = −J_iᵀ f_i (J of the contact point, f in W; the Jacobian carries R_WB, i.e. f rotated into B),
       // plus the leg's own gravity torques when stance_leg_gravity (config.hpp: the joint rows of Sᵀτ = g − J_cᵀ f).
       // The WBC tick already has the Jacobian; held ticks re-map the held force with the current one.
-      if (!run_wbc) jacobian_W_[u] = model_.contact_jacobian(l, in.q, R, in.normal_W[u]).block<3, 3>(0, 6 + 3 * leg);
+      if (!run_wbc) jacobian_W_[u] = contact_jacobian_W(in, kin, leg);
       out.tau_ff.segment<3>(3 * leg) = -jacobian_W_[u].transpose() * out.grf_W[u];
-      if (config_.stance_leg_gravity) out.tau_ff.segment<3>(3 * leg) += model_.leg_gravity_torques(l, q_leg, gravity_B);
+      if (config_.stance_leg_gravity) out.tau_ff.segment<3>(3 * leg) += kin.gravity_torques[u];
       // Sec. 3.1 references in closed form, then IK.
       Vec3 p_B = stance_foot_reference_B(anchor_W_[u], in.desired.com_W, in.desired.R_WB, com_offset_B_);
       Vec3 v_B = stance_foot_velocity_B(anchor_W_[u], in.desired.com_W, in.desired.com_vel_W, in.desired.R_WB,
@@ -359,7 +383,7 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
       const double blend_s = config_.stance_entry_blend_s;
       if (blend_s > 0.0) {
         if (entered_stance[u]) {
-          entry_offset_B_[u] = model_.foot_position(l, q_leg) - p_B;
+          entry_offset_B_[u] = kin.legs[u].foot_B - p_B;
           entry_age_s_[u] = 0.0;
         }
         if (entry_age_s_[u] < blend_s) {
@@ -394,8 +418,8 @@ void WholeBodyController::compute(const ControlInput& in, ControlOutput& out) no
       // Swing: the leg's own gravity torques (and inverse dynamics along the path) plus the swing feedback.
       const Vec3 q_ref = leg_vec(in.q_swing_ref, leg);
       const Vec3 qd_ref = leg_vec(in.qd_swing_ref, leg);
-      const SwingTorques st = swing_leg_torques(config_, model_, l, q_leg, qd_leg, q_ref, qd_ref,
-                                                leg_vec(in.qdd_swing_ref, leg), gravity_B);
+      const SwingTorques st = swing_leg_torques(config_, model_, l, kin.legs[u], kin.gravity_torques[u], qd_leg, q_ref,
+                                                qd_ref, leg_vec(in.qdd_swing_ref, leg));
       out.q_ref.segment<3>(3 * leg) = q_ref;
       out.qd_ref.segment<3>(3 * leg) = qd_ref;
       out.tau_ff.segment<3>(3 * leg) = st.tau_ff;

@@ -77,7 +77,7 @@ bool StateEstimator::frame_is_usable(const SensorFrame& s, Mat3& R_WB) const noe
   if (s.acc_B.norm() > cfg_.max_specific_force_mps2 || s.gyro_B.norm() > cfg_.max_gyro_rad_s) return false;
   const double n = s.quat_WB.norm();
   if (!(std::abs(n - 1.0) <= cfg_.quat_norm_tolerance)) return false;
-  R_WB = s.quat_WB.normalized().toRotationMatrix();
+  R_WB = orientation(s);
   return true;
 }
 
@@ -95,20 +95,31 @@ int StateEstimator::accept_normals(const std::array<Vec3, kNumLegs>& normal_W, F
   return replaced;
 }
 
-int StateEstimator::estimate_forces(const SensorFrame& s, const Filter& f, EstimatorState& st) const noexcept {
-  const Vec3 gravity_B = st.R_WB.transpose() * model::HyqModel::standard_gravity_W();
+Mat3 StateEstimator::orientation(const SensorFrame& s) noexcept { return s.quat_WB.normalized().toRotationMatrix(); }
+
+const model::RobotKinematics& StateEstimator::kinematics_of(const SensorFrame& s, const Mat3& R_WB,
+                                                            const model::RobotKinematics* given) noexcept {
+  const Vec3 gravity_B = R_WB.transpose() * model::HyqModel::standard_gravity_W();
+  // The invariant of a shared RobotKinematics: it is this frame's (q and the IMU's gravity direction, bit for bit);
+  // otherwise the estimator computes its own (counted: the caller gave the wrong tick's kinematics).
+  if (given != nullptr && given->q == s.q && given->gravity_B == gravity_B) return *given;
+  if (given != nullptr) ++counters_.kinematics_mismatches;
+  model_.kinematics(s.q, gravity_B, kin_);
+  return kin_;
+}
+
+int StateEstimator::estimate_forces(const SensorFrame& s, const model::RobotKinematics& kin, const Filter& f,
+                                    EstimatorState& st) const noexcept {
   int singular = 0;
   for (Leg leg : model::kAllLegs) {
     const auto i = static_cast<std::size_t>(leg);
-    const Vec3 q_leg = model::leg_joints(s.q, leg);
-    const double sigma = model_.jacobian_sigma_min(leg, q_leg);
-    if (!(sigma >= cfg_.sigma_min_m)) {
+    const Mat3& J = kin.legs[i].J_B;
+    if (!model::HyqModel::sigma_min_at_least(J, cfg_.sigma_min_m)) {
       // Near a stretched knee J⁻ᵀ amplifies torque noise without bound: keep the last valid estimate.
       st.force_valid[i] = false;
       ++singular;
     } else {
-      const Mat3 J = model_.foot_jacobian(leg, q_leg);
-      const Vec3 rhs = model::leg_joints(s.tau, leg) - model_.leg_gravity_torques(leg, q_leg, gravity_B);
+      const Vec3 rhs = model::leg_joints(s.tau, leg) - kin.gravity_torques[i];
       // τ = g_leg − Jᵀ f (the leg is quasi-static, Sec. 4.1): solve Jᵀ x = τ − g_leg, f = −x.
       const Vec3 f_B = -(J.transpose().partialPivLu().solve(rhs));
       st.foot_force_W[i] = st.R_WB * f_B;
@@ -119,39 +130,36 @@ int StateEstimator::estimate_forces(const SensorFrame& s, const Filter& f, Estim
   return singular;
 }
 
-void StateEstimator::reset(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W) noexcept {
+void StateEstimator::reset(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W,
+                           const model::RobotKinematics* kinematics) noexcept {
   Mat3 R_WB;
   if (!std::isfinite(s.time_s) || !frame_is_usable(s, R_WB)) {
     ++counters_.rejected_frames;
     state_.initialised = false;
     return;
   }
+  const model::RobotKinematics& kin = kinematics_of(s, R_WB, kinematics);
   Filter f = filter_;
   const int bad_normals = accept_normals(normal_W, f);
   EstimatorState st{};
   st.R_WB = R_WB;
   st.omega_W = R_WB * s.gyro_B;
-  const int singular = estimate_forces(s, f, st);
+  const int singular = estimate_forces(s, kin, f, st);
 
   // Base (x, y) = 0 and the mean contact-point height 0 (Sec. 4.2: four feet on the ground at the start).
   std::array<Vec3, kNumLegs> foot_rel_W{};
   double mean_contact_z = 0.0;
   for (Leg leg : model::kAllLegs) {
     const auto i = static_cast<std::size_t>(leg);
-    const Vec3 q_leg = model::leg_joints(s.q, leg);
-    foot_rel_W[i] = R_WB * model_.foot_position(leg, q_leg);
-    const Vec3 contact_W = R_WB * model_.contact_point(leg, q_leg, R_WB.transpose() * f.normal_W[i]);
+    foot_rel_W[i] = R_WB * kin.legs[i].foot_B;
+    const Vec3 contact_W = R_WB * model_.contact_point(kin.legs[i], R_WB.transpose() * f.normal_W[i]);
     mean_contact_z += contact_W.z() / kNumLegs;
   }
   st.base_pos_W = Vec3(0.0, 0.0, -mean_contact_z);
   st.base_vel_W.setZero();
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     f.anchor_W[i] = st.base_pos_W + foot_rel_W[i];
-    {
-      Mat3 R_lB, axes_B;
-      model_.lowerleg_orientation(static_cast<Leg>(i), model::leg_joints(s.q, static_cast<Leg>(i)), R_lB, axes_B);
-      f.lower_R_W[i] = R_WB * R_lB;
-    }
+    f.lower_R_W[i] = R_WB * kin.legs[i].R_B[2];
     f.debounce[i] = 0;
     f.slip_vel_W[i].setZero();
     st.foot_pos_W[i] = f.anchor_W[i];
@@ -159,7 +167,7 @@ void StateEstimator::reset(const SensorFrame& s, const std::array<Vec3, kNumLegs
     st.stance[i] = expected_stance_[i];
     st.foot_slip_speed[i] = 0.0;
   }
-  f.com_B = model_.com(s.q);
+  f.com_B = kin.com_B;
   f.start_pos_W = st.base_pos_W;
   st.com_W = st.base_pos_W + R_WB * f.com_B;
   st.com_vel_W = st.omega_W.cross(R_WB * f.com_B);
@@ -180,10 +188,11 @@ void StateEstimator::reset(const SensorFrame& s, const std::array<Vec3, kNumLegs
   ++counters_.resets;
 }
 
-void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W) noexcept {
+void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W,
+                            const model::RobotKinematics* kinematics) noexcept {
   ++counters_.updates;
   if (!state_.initialised) {
-    reset(s, normal_W);
+    reset(s, normal_W, kinematics);
     return;
   }
   Mat3 R_WB;
@@ -191,6 +200,7 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
     ++counters_.rejected_frames;
     return;
   }
+  const model::RobotKinematics& kin = kinematics_of(s, R_WB, kinematics);
   double dt = s.time_s - state_.time_s;
   bool dt_invalid = false;
   bool dt_clamped = false;
@@ -207,7 +217,7 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
   const int bad_normals = accept_normals(normal_W, f);
   st.R_WB = R_WB;
   st.omega_W = R_WB * s.gyro_B;
-  const int singular = estimate_forces(s, f, st);
+  const int singular = estimate_forces(s, kin, f, st);
 
   // Contact: hysteresis on the normal force, flipped only after contact_debounce_ticks consecutive ticks beyond
   // the opposite threshold. An invalid force estimate neither advances nor clears the debounce.
@@ -245,12 +255,12 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
   };
   for (Leg leg : model::kAllLegs) {
     const auto i = static_cast<std::size_t>(leg);
-    const Vec3 q_leg = model::leg_joints(s.q, leg);
-    foot_rel_W[i] = R_WB * model_.foot_position(leg, q_leg);
-    foot_vel_rel_W[i] = R_WB * (model_.foot_jacobian(leg, q_leg) * model::leg_joints(s.qd, leg));
-    Mat3 R_lB, axes_B;
-    model_.lowerleg_orientation(leg, q_leg, R_lB, axes_B);
-    lower_R_W[i] = R_WB * R_lB;
+    const model::LegKinematics& k = kin.legs[i];
+    foot_rel_W[i] = R_WB * k.foot_B;
+    foot_vel_rel_W[i] = R_WB * (k.J_B * model::leg_joints(s.qd, leg));
+    Mat3 axes_B;
+    for (int j = 0; j < model::kJointsPerLeg; ++j) axes_B.col(j) = k.axis_B[static_cast<std::size_t>(j)];
+    lower_R_W[i] = R_WB * k.R_B[2];
     const Vec3 omega_l = st.omega_W + R_WB * (axes_B * model::leg_joints(s.qd, leg));
     roll_vel_W[i] = r * omega_l.cross(f.normal_W[i]);
     stance[i] = expected_stance_[i] && st.contact[i];
@@ -305,7 +315,7 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
       st.foot_slip_speed[i] = 0.0;
     }
   }
-  const Vec3 com_B = model_.com(s.q);
+  const Vec3& com_B = kin.com_B;
   st.com_W = st.base_pos_W + R_WB * com_B;
   st.com_vel_W = st.base_vel_W + st.omega_W.cross(R_WB * com_B) + R_WB * ((com_B - f.com_B) / dt);
   f.com_B = com_B;

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -30,8 +29,9 @@ Mat3 skew(const Vec3& v) noexcept {
   return s;
 }
 
-// Angle wrapped to [−π, π].
-double wrap_angle(double a) noexcept { return std::remainder(a, 2.0 * kPi); }
+// Angle wrapped to [−π, π]: std::remainder(a, 2π), which returns a itself for |a| ≤ π (the quotient rounds to 0;
+// π is exactly half of the double 2π), so the libm call is only made for an angle outside.
+double wrap_angle(double a) noexcept { return (a >= -kPi && a <= kPi) ? a : std::remainder(a, 2.0 * kPi); }
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -221,11 +221,11 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
   // HFE axis, and the whole leg in the plane through the HAA axis normal to the HFE axis (HyQ: S2 p.2-6).
   for (Leg leg : kAllLegs) {
     const std::string k = cat("legs.", leg_name(leg));
-    LegFrames f;
-    leg_frames(leg, Vec3::Zero(), f);
-    const Vec3 foot = f.p[2] + f.R[2] * foot_offset(leg);
+    LegKinematics f;
+    leg_kinematics(leg, Vec3::Zero(), f);
+    const Vec3& foot = f.foot_B;
     IkGeometry& g = ik_[static_cast<int>(leg)];
-    g.hip_B = f.p[0];
+    g.hip_B = f.origin_B[0];
     g.e_a = f.axis_B[0];
     const Vec3 u = f.axis_B[1];
     if (std::abs(g.e_a.dot(u)) > kStructureTol) {
@@ -237,9 +237,9 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
     }
     g.kfe_sign = f.axis_B[2].dot(u) > 0.0 ? 1.0 : -1.0;
     g.e_n = g.e_a.cross(u);
-    const Vec3 hfe = f.p[1] - g.hip_B;
-    const Vec3 upper = f.p[2] - f.p[1];
-    const Vec3 lower = foot - f.p[2];
+    const Vec3 hfe = f.origin_B[1] - g.hip_B;
+    const Vec3 upper = f.origin_B[2] - f.origin_B[1];
+    const Vec3 lower = foot - f.origin_B[2];
     const std::array<const char*, 3> names{"HAA->HFE", "HFE->KFE", "KFE->foot"};
     const std::array<const Vec3*, 3> offsets{&hfe, &upper, &lower};
     for (int i = 0; i < 3; ++i) {
@@ -254,61 +254,103 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
     g.lower = {lower.dot(g.e_n), lower.dot(g.e_a)};
     if (g.upper.norm() < kStructureTol || g.lower.norm() < kStructureTol)
       fail(k, "has a zero-length upper or lower leg");
+    g.beta = std::atan2(cross2(g.upper, g.lower), g.upper.dot(g.lower));
   }
 }
 
 Vec3 HyqModel::foot_offset(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].foot_origin.xyz; }
 
-void HyqModel::leg_frames(Leg leg, const Vec3& q_leg, LegFrames& f) const noexcept {
-  LegFramesMemo& memo = memo_[static_cast<std::size_t>(leg)];
-  if (memo.valid && std::memcmp(memo.q_leg.data(), q_leg.data(), sizeof(double) * 3) == 0) {
-    f = memo.frames;
-    return;
-  }
+void HyqModel::leg_frames(Leg leg, const Vec3& q_leg, LegKinematics& f) const noexcept {
+  f.q_leg = q_leg;
   Mat3 R_prev = Mat3::Identity();  // the trunk frame is B
   Vec3 p_prev = Vec3::Zero();
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const Body& b = bodies_[body_index(leg, j)];
-    f.p[j] = p_prev + R_prev * b.p_parent_joint;
+    const std::size_t u = static_cast<std::size_t>(j);
+    f.origin_B[u] = p_prev + R_prev * b.p_parent_joint;
     const Mat3 R_joint = R_prev * b.R_parent_joint;
     if (b.axis_joint == Vec3::UnitZ()) {
       // HyQ's joints all turn about their frame's z axis: R_joint · Rz(q) by columns, one sincos, no Rodrigues
       // (this is the innermost loop of every kinematic query of the tick).
       const double c = std::cos(q_leg[j]);
       const double s = std::sin(q_leg[j]);
-      f.axis_B[j] = R_joint.col(2);
-      f.R[j].col(0) = c * R_joint.col(0) + s * R_joint.col(1);
-      f.R[j].col(1) = c * R_joint.col(1) - s * R_joint.col(0);
-      f.R[j].col(2) = R_joint.col(2);
+      f.axis_B[u] = R_joint.col(2);
+      f.R_B[u].col(0) = c * R_joint.col(0) + s * R_joint.col(1);
+      f.R_B[u].col(1) = c * R_joint.col(1) - s * R_joint.col(0);
+      f.R_B[u].col(2) = R_joint.col(2);
     } else {
-      f.axis_B[j] = R_joint * b.axis_joint;
-      f.R[j] = R_joint * rotation_about_axis(b.axis_joint, q_leg[j]);
+      f.axis_B[u] = R_joint * b.axis_joint;
+      f.R_B[u] = R_joint * rotation_about_axis(b.axis_joint, q_leg[j]);
     }
-    R_prev = f.R[j];
-    p_prev = f.p[j];
+    R_prev = f.R_B[u];
+    p_prev = f.origin_B[u];
   }
-  memo.frames = f;
-  memo.q_leg = q_leg;
-  memo.valid = true;
+}
+
+void HyqModel::leg_kinematics(Leg leg, const Vec3& q_leg, LegKinematics& k) const noexcept {
+  leg_frames(leg, q_leg, k);
+  k.foot_B = k.origin_B[2] + k.R_B[2] * foot_offset(leg);
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    const std::size_t u = static_cast<std::size_t>(j);
+    k.J_B.col(j) = k.axis_B[u].cross(k.foot_B - k.origin_B[u]);
+  }
+}
+
+void HyqModel::kinematics(const JointVector& q, const Vec3& gravity_B, RobotKinematics& k) const noexcept {
+  k.q = q;
+  k.gravity_B = gravity_B;
+  for (Leg leg : kAllLegs) {
+    const std::size_t i = static_cast<std::size_t>(leg);
+    leg_kinematics(leg, leg_joints(q, leg), k.legs[i]);
+    k.gravity_torques[i] = leg_gravity_torques(leg, k.legs[i], gravity_B);
+  }
+  k.com_B = com(k.legs);
+}
+
+Mat3 HyqModel::contact_jacobian_B(const LegKinematics& k, const Vec3& normal_B) const noexcept {
+  const Vec3 contact_B = contact_point(k, normal_B);
+  Mat3 J;
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    const std::size_t u = static_cast<std::size_t>(j);
+    J.col(j) = k.axis_B[u].cross(contact_B - k.origin_B[u]);
+  }
+  return J;
+}
+
+bool HyqModel::sigma_min_at_least(const Mat3& J, double s) noexcept {
+  if (!(s > 0.0)) return J.allFinite();  // every singular value is ≥ 0
+  // σ_min ≥ s ⇔ λ_min(JᵀJ) ≥ s² ⇔ M = JᵀJ − s²I is positive semidefinite; the Cholesky factor of M exists with
+  // positive pivots exactly when M is positive definite (the boundary λ_min = s² has measure zero). NaN fails.
+  Mat3 M = J.transpose() * J;
+  M.diagonal().array() -= s * s;
+  const double d0 = M(0, 0);
+  if (!(d0 > 0.0)) return false;
+  const double l10 = M(1, 0) / d0, l20 = M(2, 0) / d0;
+  const double d1 = M(1, 1) - l10 * M(1, 0);
+  if (!(d1 > 0.0)) return false;
+  const double m21 = M(2, 1) - l20 * M(1, 0);
+  const double d2 = M(2, 2) - l20 * M(2, 0) - m21 * m21 / d1;
+  return d2 > 0.0;
 }
 
 void HyqModel::body_poses(const JointVector& q, std::array<Mat3, kNumBodies>& R_B,
                           std::array<Vec3, kNumBodies>& p_B) const noexcept {
   R_B[0].setIdentity();
   p_B[0].setZero();
-  // Bodies are stored parents first.
-  for (int i = 1; i < kNumBodies; ++i) {
-    const Body& b = bodies_[i];
-    const Mat3& R_parent = R_B[b.parent];
-    p_B[i] = p_B[b.parent] + R_parent * b.p_parent_joint;
-    R_B[i] = R_parent * b.R_parent_joint * rotation_about_axis(b.axis_joint, q[b.joint]);
+  for (Leg leg : kAllLegs) {
+    LegKinematics f;
+    leg_frames(leg, leg_joints(q, leg), f);
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      R_B[static_cast<std::size_t>(body_index(leg, j))] = f.R_B[static_cast<std::size_t>(j)];
+      p_B[static_cast<std::size_t>(body_index(leg, j))] = f.origin_B[static_cast<std::size_t>(j)];
+    }
   }
 }
 
 Vec3 HyqModel::foot_position(Leg leg, const Vec3& q_leg) const noexcept {
-  LegFrames f;
-  leg_frames(leg, q_leg, f);
-  return f.p[2] + f.R[2] * foot_offset(leg);
+  LegKinematics k;
+  leg_frames(leg, q_leg, k);
+  return k.origin_B[2] + k.R_B[2] * foot_offset(leg);
 }
 
 Vec3 HyqModel::contact_point(Leg leg, const Vec3& q_leg, const Vec3& normal_B) const noexcept {
@@ -316,12 +358,9 @@ Vec3 HyqModel::contact_point(Leg leg, const Vec3& q_leg, const Vec3& normal_B) c
 }
 
 Mat3 HyqModel::foot_jacobian(Leg leg, const Vec3& q_leg) const noexcept {
-  LegFrames f;
-  leg_frames(leg, q_leg, f);
-  const Vec3 foot = f.p[2] + f.R[2] * foot_offset(leg);
-  Mat3 J;
-  for (int j = 0; j < kJointsPerLeg; ++j) J.col(j) = f.axis_B[j].cross(foot - f.p[j]);
-  return J;
+  LegKinematics k;
+  leg_kinematics(leg, q_leg, k);
+  return k.J_B;
 }
 
 double HyqModel::jacobian_sigma_min(Leg leg, const Vec3& q_leg) const noexcept {
@@ -364,7 +403,7 @@ HyqModel::IkStatus HyqModel::inverse_kinematics(Leg leg, const Vec3& foot_B, Vec
   c = std::clamp(c, -1.0, 1.0);
   // Relative angle φ of the lower leg to the upper leg satisfies cos(φ + β) = c, β = their angle at q = 0; the
   // knee branch is the one nearer the middle of the KFE range (front knees backward, hind knees forward).
-  const double beta = std::atan2(cross2(g.upper, g.lower), g.upper.dot(g.lower));
+  const double beta = g.beta;
   const double knee = std::acos(c);
   double q2 = wrap_angle(g.kfe_sign * (knee - beta));
   const double q2_other = wrap_angle(g.kfe_sign * (-knee - beta));
@@ -388,19 +427,30 @@ Vec3 HyqModel::joint_upper(Leg leg) const noexcept { return params_.legs[static_
 Vec3 HyqModel::hip_position(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].joint_origin[0].xyz; }
 
 void HyqModel::lowerleg_orientation(Leg leg, const Vec3& q_leg, Mat3& R_B, Mat3& axes_B) const noexcept {
-  LegFrames f;
+  LegKinematics f;
   leg_frames(leg, q_leg, f);
-  R_B = f.R[2];
-  for (int j = 0; j < kJointsPerLeg; ++j) axes_B.col(j) = f.axis_B[j];
+  R_B = f.R_B[2];
+  for (int j = 0; j < kJointsPerLeg; ++j) axes_B.col(j) = f.axis_B[static_cast<std::size_t>(j)];
+}
+
+Vec3 HyqModel::com(const std::array<LegKinematics, kNumLegs>& legs) const noexcept {
+  // Bodies in their stored order (trunk, then each leg's three links), as com(q) sums them.
+  Vec3 moment = bodies_[0].inertia.mass * bodies_[0].inertia.com;
+  for (Leg leg : kAllLegs) {
+    const LegKinematics& k = legs[static_cast<std::size_t>(leg)];
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const RigidBodyInertia& b = bodies_[body_index(leg, j)].inertia;
+      const std::size_t u = static_cast<std::size_t>(j);
+      moment += b.mass * (k.origin_B[u] + k.R_B[u] * b.com);
+    }
+  }
+  return moment / total_mass_;
 }
 
 Vec3 HyqModel::com(const JointVector& q) const noexcept {
-  std::array<Mat3, kNumBodies> R;
-  std::array<Vec3, kNumBodies> p;
-  body_poses(q, R, p);
-  Vec3 moment = Vec3::Zero();
-  for (int i = 0; i < kNumBodies; ++i) moment += bodies_[i].inertia.mass * (p[i] + R[i] * bodies_[i].inertia.com);
-  return moment / total_mass_;
+  std::array<LegKinematics, kNumLegs> legs;
+  for (Leg leg : kAllLegs) leg_frames(leg, leg_joints(q, leg), legs[static_cast<std::size_t>(leg)]);
+  return com(legs);
 }
 
 Mat3 HyqModel::composite_inertia(const JointVector& q) const noexcept {
@@ -426,8 +476,12 @@ Mat3 HyqModel::composite_inertia(const JointVector& q) const noexcept {
 }
 
 Vec3 HyqModel::leg_gravity_torques(Leg leg, const Vec3& q_leg, const Vec3& gravity_B) const noexcept {
-  LegFrames f;
+  LegKinematics f;
   leg_frames(leg, q_leg, f);
+  return leg_gravity_torques(leg, f, gravity_B);
+}
+
+Vec3 HyqModel::leg_gravity_torques(Leg leg, const LegKinematics& f, const Vec3& gravity_B) const noexcept {
   // V = −Σ m_k gᵀ c_k and ∂c_k/∂q_j = a_j × (c_k − o_j) for the links k at or after joint j, so
   // ∂V/∂q_j = −gᵀ (a_j × s_j) with s_j = Σ_k m_k (c_k − o_j).
   std::array<Vec3, kJointsPerLeg> mc;  // m_k c_k
@@ -435,7 +489,7 @@ Vec3 HyqModel::leg_gravity_torques(Leg leg, const Vec3& q_leg, const Vec3& gravi
   for (int k = 0; k < kJointsPerLeg; ++k) {
     const RigidBodyInertia& b = bodies_[body_index(leg, k)].inertia;
     m[k] = b.mass;
-    mc[k] = b.mass * (f.p[k] + f.R[k] * b.com);
+    mc[k] = b.mass * (f.origin_B[k] + f.R_B[k] * b.com);
   }
   Vec3 tau;
   Vec3 sum_mc = Vec3::Zero();
@@ -443,7 +497,7 @@ Vec3 HyqModel::leg_gravity_torques(Leg leg, const Vec3& q_leg, const Vec3& gravi
   for (int j = kJointsPerLeg - 1; j >= 0; --j) {
     sum_mc += mc[j];
     sum_m += m[j];
-    const Vec3 s = sum_mc - sum_m * f.p[j];
+    const Vec3 s = sum_mc - sum_m * f.origin_B[j];
     tau[j] = -gravity_B.dot(f.axis_B[j].cross(s));
   }
   return tau;
@@ -464,15 +518,14 @@ GeneralizedVector HyqModel::generalized_gravity(const JointVector& q, const Mat3
 
 ContactJacobian HyqModel::contact_jacobian(Leg leg, const JointVector& q, const Mat3& R_WB,
                                            const Vec3& normal_W) const noexcept {
-  const Vec3 q_leg = leg_joints(q, leg);
-  LegFrames f;
-  leg_frames(leg, q_leg, f);
+  LegKinematics k;
+  leg_kinematics(leg, leg_joints(q, leg), k);
   const Vec3 normal_B = R_WB.transpose() * normal_W;
-  const Vec3 contact_B = f.p[2] + f.R[2] * foot_offset(leg) - params_.foot_radius * normal_B;
+  const Vec3 contact_B = contact_point(k, normal_B);
   ContactJacobian J = ContactJacobian::Zero();
   J.block<3, 3>(0, 0).setIdentity();
   J.block<3, 3>(0, 3) = -skew(R_WB * contact_B);  // ω × r = −[r]× ω
-  for (int j = 0; j < kJointsPerLeg; ++j) J.col(6 + joint_index(leg, j)) = R_WB * f.axis_B[j].cross(contact_B - f.p[j]);
+  J.block<3, 3>(0, 6 + joint_index(leg, 0)) = R_WB * contact_jacobian_B(k, normal_B);
   return J;
 }
 

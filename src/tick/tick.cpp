@@ -152,7 +152,7 @@ struct TickSteps {
   // The estimator starts standing, four feet down, where the frame puts the robot; a walk asked for before starts.
   static void initialise(const TickModel& m, TickData& d) noexcept {
     d.estimator_.set_expected_stance({true, true, true, true});
-    d.estimator_.reset(d.frame_, d.normal_W_);
+    d.estimator_.reset(d.frame_, d.normal_W_, &d.kinematics_);
     d.wbc_.reset();
     d.in_ = d.wbc_.standing_input();
     d.need_init_ = !d.estimator_.state().initialised;
@@ -167,13 +167,20 @@ struct TickSteps {
     }
   }
 
+  // The measured configuration's kinematics, once per tick, for the estimator and the controller (SW-TICK-003).
+  static void kinematics(const TickModel& m, TickData& d) noexcept {
+    const Mat3 R_WB = estimation::StateEstimator::orientation(d.frame_);
+    m.robot().kinematics(d.frame_.q, R_WB.transpose() * model::HyqModel::standard_gravity_W(), d.kinematics_);
+  }
+
   static void estimate(const TickModel& m, const Sensors& s, TickData& d) noexcept {
     read_frame(s, d.frame_);
+    kinematics(m, d);
     if (d.need_init_) {
       initialise(m, d);
     } else {
       d.estimator_.set_expected_stance(d.in_.stance);
-      d.estimator_.update(d.frame_, d.normal_W_);
+      d.estimator_.update(d.frame_, d.normal_W_, &d.kinematics_);
     }
   }
 
@@ -258,7 +265,7 @@ struct TickSteps {
       in.normal_W[u] = flat ? Vec3::UnitZ() : d.normal_W_[u];
       in.mu[u] = d.mu_;
     }
-    d.wbc_.compute(in, d.out_);
+    d.wbc_.compute(in, d.kinematics_, d.out_);
     d.counters_.qp_solves += d.out_.wbc_updated ? 1u : 0u;
     d.counters_.qp_fallbacks += d.out_.fallback && d.out_.wbc_updated ? 1u : 0u;
     control::apply_baseline(m.config().variant, m.config().baseline_gains, m.robot(), in, d.out_);

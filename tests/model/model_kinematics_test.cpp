@@ -229,6 +229,70 @@ RC_BOOST_PROP(body_poses_agree_with_the_leg_functions, ()) {
   RC_ASSERT((model().foot_position(leg, sm::leg_joints(q, leg)) - c - model().foot_radius() * n).norm() <= 1e-15);
 }
 
+// SW-MODEL-020: one tick's kinematics, computed once, are the q-based queries' own numbers, bit for bit — so a module
+// that reads the shared RobotKinematics computes exactly what it computed from q before.
+RC_BOOST_PROP(shared_kinematics_equal_the_q_based_queries_bit_for_bit, ()) {
+  steepwalk::testing::print_rapidcheck_configuration();
+  const sm::JointVector q = sm::test::gen_joint_vector(model());
+  const Mat3 R_WB = sm::test::gen_rotation();
+  const Vec3 gravity_B = R_WB.transpose() * HyqModel::standard_gravity_W();
+  sm::RobotKinematics k;
+  model().kinematics(q, gravity_B, k);
+  RC_ASSERT(k.q == q);
+  RC_ASSERT(k.gravity_B == gravity_B);
+  for (Leg leg : sm::kAllLegs) {
+    const std::size_t i = static_cast<std::size_t>(leg);
+    const Vec3 q_leg = sm::leg_joints(q, leg);
+    const sm::LegKinematics& l = k.legs[i];
+    RC_ASSERT(l.q_leg == q_leg);
+    RC_ASSERT(l.foot_B == model().foot_position(leg, q_leg));
+    RC_ASSERT(l.J_B == model().foot_jacobian(leg, q_leg));
+    RC_ASSERT(k.gravity_torques[i] == model().leg_gravity_torques(leg, q_leg, gravity_B));
+    const Vec3 n = sm::test::gen_unit_vector();
+    RC_ASSERT(model().contact_point(l, n) == model().contact_point(leg, q_leg, n));
+    Mat3 R_l, axes;
+    model().lowerleg_orientation(leg, q_leg, R_l, axes);
+    RC_ASSERT(R_l == l.R_B[2]);
+    for (int j = 0; j < 3; ++j) RC_ASSERT(axes.col(j) == l.axis_B[static_cast<std::size_t>(j)]);
+    // The contact Jacobian's joint block is R_WB times contact_jacobian_B.
+    const Vec3 n_W = sm::test::gen_unit_vector();
+    const sm::ContactJacobian Jc = model().contact_jacobian(leg, q, R_WB, n_W);
+    RC_ASSERT((Jc.block<3, 3>(0, 6 + 3 * static_cast<int>(leg)) - R_WB * model().contact_jacobian_B(l, R_WB.transpose() * n_W))
+                  .cwiseAbs()
+                  .maxCoeff() == 0.0);
+  }
+  RC_ASSERT(k.com_B == model().com(q));
+  // The CoM is the body poses' mass-weighted mean (an independent sum over body_poses).
+  std::array<Mat3, sm::kNumBodies> R;
+  std::array<Vec3, sm::kNumBodies> p;
+  model().body_poses(q, R, p);
+  Vec3 moment = Vec3::Zero();
+  for (int b = 0; b < sm::kNumBodies; ++b)
+    moment += model().bodies()[static_cast<std::size_t>(b)].inertia.mass *
+              (p[static_cast<std::size_t>(b)] + R[static_cast<std::size_t>(b)] * model().bodies()[static_cast<std::size_t>(b)].inertia.com);
+  RC_ASSERT((moment / model().total_mass() - k.com_B).norm() <= 1e-15);
+}
+
+// The singularity guard without an eigen-solve: σ_min(J) ≥ s exactly when the eigenvalue solver says so, away from
+// the boundary (within 1e-9 relative of it the two may round either way).
+RC_BOOST_PROP(sigma_min_at_least_agrees_with_the_smallest_singular_value, ()) {
+  steepwalk::testing::print_rapidcheck_configuration();
+  const Leg leg = sm::test::gen_leg();
+  const Vec3 q = sm::test::gen_leg_joints(model(), leg);
+  const Mat3 J = model().foot_jacobian(leg, q);
+  const double sigma = model().jacobian_sigma_min(leg, q);
+  const double s = sm::test::gen_uniform(0.0, 0.4);
+  if (std::abs(sigma - s) > 1e-9 * (1.0 + s)) RC_ASSERT(HyqModel::sigma_min_at_least(J, s) == (sigma >= s));
+  RC_ASSERT(HyqModel::sigma_min_at_least(J, 0.0));
+  Mat3 bad = J;
+  bad(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  RC_ASSERT(!HyqModel::sigma_min_at_least(bad, 0.01));
+  RC_ASSERT(!HyqModel::sigma_min_at_least(bad, 0.0));
+  // A stretched knee: J loses rank, so no s > 0 holds.
+  const Mat3 singular = J * Vec3(1.0, 1.0, 0.0).asDiagonal();
+  RC_ASSERT(!HyqModel::sigma_min_at_least(singular, 1e-6));
+}
+
 RC_BOOST_PROP(legs_mirror_left_right_and_front_hind, ()) {
   // URDF sign conventions: the same q mirrors a left leg onto the right one (y → −y); a hind leg with HFE and KFE
   // negated mirrors the front one (x → −x).

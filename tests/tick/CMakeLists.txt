@@ -10,6 +10,6 @@ steepwalk_add_test(tick_config
 steepwalk_add_test(tick_walk
   SOURCES tick_walk_test.cpp
   LIBS steepwalk::tick steepwalk::harness steepwalk_testing
-  REQS SW-TICK-001 SW-TICK-010
+  REQS SW-TICK-001 SW-TICK-003 SW-TICK-010
   LABELS tick acceptance
   TIMEOUT 600)

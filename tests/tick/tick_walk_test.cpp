@@ -91,4 +91,8 @@ BOOST_AUTO_TEST_CASE(groove_50_walk_through_the_tick_api) {
   BOOST_TEST(static_cast<double>(ok) >= 0.999 * static_cast<double>(ticks));
   BOOST_TEST(allocations.total() == 0u);  // the simulator and the tick, every one of ~550 000 periods
   BOOST_TEST(d.counters().steps == static_cast<std::uint64_t>(ticks));
+  // The kinematics of every tick were computed once and were the estimator's and the controller's (SW-TICK-003).
+  BOOST_TEST(d.estimator().counters().kinematics_mismatches == 0u);
+  BOOST_TEST(d.controller().counters().kinematics_mismatches == 0u);
+  BOOST_TEST(d.kinematics().q == d.control_input().q);
 }

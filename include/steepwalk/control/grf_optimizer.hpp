@@ -170,6 +170,9 @@ class GrfOptimizer {
   void reset() noexcept;
 
  private:
+  // Sizes the buffers for c contacts and zeroes everything outside the per-contact blocks, when c changed.
+  void set_layout(int c) noexcept;
+
   GrfSettings settings_;
   std::unique_ptr<qp::GrfSolver4> solver4_;
   std::unique_ptr<qp::GrfSolver3> solver3_;
@@ -188,6 +191,7 @@ class GrfOptimizer {
   std::array<Vec3, kMaxContacts> t1_{}, t2_{};
   std::array<double, kMaxContacts> mu_eff_{};
   bool torque_rows_active_ = false;  // a torque row was active in the last certified full-problem answer
+  bool layout_valid_ = false;        // n_, m_, m_full_ describe the zero pattern of A_, W_, C_
   GrfResult result_;
 };
 

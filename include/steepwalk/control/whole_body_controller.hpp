@@ -118,6 +118,7 @@ struct ControllerCounters {
   std::uint64_t invalid_inputs = 0;
   std::uint64_t reference_ik_faults = 0;
   std::uint64_t halts = 0;  ///< times the halt flag was raised
+  std::uint64_t kinematics_mismatches = 0;  ///< a caller's RobotKinematics was not the input's: recomputed
 };
 
 class WholeBodyController {
@@ -128,7 +129,10 @@ class WholeBodyController {
   WholeBodyController(ControllerConfig&&, const model::HyqModel&) = delete;
   WholeBodyController(const ControllerConfig&, model::HyqModel&&) = delete;
 
-  /// One tick. noexcept, allocation-free. out is fully written on every call.
+  /// One tick. noexcept, allocation-free. out is fully written on every call. kinematics: the robot's at in.q for
+  /// the gravity direction of in.R_WB, computed once per tick by the caller and shared (SW-TICK-003); without it,
+  /// or with kinematics of another input (counted as kinematics_mismatches), the controller computes its own.
+  void compute(const ControlInput& in, const model::RobotKinematics& kinematics, ControlOutput& out) noexcept;
   void compute(const ControlInput& in, ControlOutput& out) noexcept;
 
   /// Forget warm starts, held and certified forces, stance anchors, the previous command (so the next tick is
@@ -157,9 +161,14 @@ class WholeBodyController {
   [[nodiscard]] const GrfOptimizer& grf_optimizer() const noexcept { return grf_; }
 
  private:
+  void compute(const ControlInput& in, const model::RobotKinematics* kinematics, ControlOutput& out) noexcept;
+  const model::RobotKinematics& kinematics_of(const ControlInput& in, const model::RobotKinematics* given) noexcept;
+  // R_WB ∂p_contact/∂q_leg of a stance leg (eq. 9's J_i, f in W).
+  [[nodiscard]] Mat3 contact_jacobian_W(const ControlInput& in, const model::RobotKinematics& kin, int leg) const noexcept;
   bool check_input(const ControlInput& in) const noexcept;
   void damping_only(const ControlInput& in, ControlOutput& out) noexcept;
-  void solve_grf(const ControlInput& in, const CentroidalState& state, ControlOutput& out) noexcept;
+  void solve_grf(const ControlInput& in, const model::RobotKinematics& kin, const CentroidalState& state,
+                 ControlOutput& out) noexcept;
   void protect(const ControlInput& in, ControlOutput& out) noexcept;
 
   const ControllerConfig& config_;
@@ -190,6 +199,7 @@ class WholeBodyController {
   int consecutive_residual_ = 0;
   bool halt_ = false;
   ControllerCounters counters_{};
+  model::RobotKinematics kin_{};  // the input's kinematics when the caller gave none
 };
 
 }  // namespace steepwalk::control

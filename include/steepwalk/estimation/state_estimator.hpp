@@ -150,6 +150,7 @@ struct EstimatorCounters {
   std::uint64_t contact_flips = 0;      ///< contact state changes (either way)
   std::uint64_t touchdowns = 0;         ///< anchors latched (a foot entering the stance set after reset)
   std::uint64_t no_stance_ticks = 0;    ///< updates with no stance foot: IMU integration only
+  std::uint64_t kinematics_mismatches = 0;  ///< a caller's RobotKinematics was not this frame's: recomputed
 };
 
 /// Leg odometry + IMU complementary filter + foot-force/contact estimation (see the file comment).
@@ -166,13 +167,22 @@ class StateEstimator {
   /// centre − r·n_i) is 0; velocity zero; heading from the IMU yaw; distance 0. normal_W: the terrain normal
   /// under each foot (unit, W). A frame with a non-finite or invalid value is rejected (counted) and leaves the
   /// estimator uninitialised. Allocation-free.
-  void reset(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W) noexcept;
+  /// kinematics: the robot's kinematics at s.q for this frame's orientation (orientation(s)), computed once per tick
+  /// by the caller and shared (SW-TICK-003); nullptr, or kinematics of another frame (counted as
+  /// kinematics_mismatches), makes the estimator compute its own.
+  void reset(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W,
+             const model::RobotKinematics* kinematics = nullptr) noexcept;
 
   /// One tick (see the file comment). dt is the difference of frame times; dt ≤ 0 or non-finite → nominal_dt_s
   /// (counted), dt > max_dt_s → clamped (counted). A frame with a non-finite value, a non-unit quaternion, or
   /// one whose result would not be finite is dropped whole (counted): the state never becomes NaN. Calls
   /// reset() if not yet initialised. Allocation-free.
-  void update(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W) noexcept;
+  void update(const SensorFrame& s, const std::array<Vec3, kNumLegs>& normal_W,
+              const model::RobotKinematics* kinematics = nullptr) noexcept;
+
+  /// The base orientation R_WB the estimator takes from a frame: its quaternion normalised (the gravity direction
+  /// of the frame's RobotKinematics is R_WBᵀ g).
+  [[nodiscard]] static Mat3 orientation(const SensorFrame& s) noexcept;
 
   /// Legs the controller treats as stance (a swing leg is never used for odometry). All true after construction.
   void set_expected_stance(const std::array<bool, kNumLegs>& stance) noexcept { expected_stance_ = stance; }
@@ -203,8 +213,12 @@ class StateEstimator {
   int accept_normals(const std::array<Vec3, kNumLegs>& normal_W, Filter& f) const noexcept;
   // Every output and internal value finite (the commit condition of reset() and update()).
   [[nodiscard]] static bool state_is_finite(const EstimatorState& st, const Filter& f) noexcept;
+  // The kinematics of this frame: the caller's when they are this frame's, else computed into kin_.
+  const model::RobotKinematics& kinematics_of(const SensorFrame& s, const Mat3& R_WB,
+                                              const model::RobotKinematics* given) noexcept;
   // Step 1 into st (keeps the previous force where the Jacobian is singular); returns singular legs.
-  int estimate_forces(const SensorFrame& s, const Filter& f, EstimatorState& st) const noexcept;
+  int estimate_forces(const SensorFrame& s, const model::RobotKinematics& kin, const Filter& f,
+                      EstimatorState& st) const noexcept;
 
   const EstimatorConfig& cfg_;
   const model::HyqModel& model_;
@@ -212,6 +226,7 @@ class StateEstimator {
   EstimatorCounters counters_{};
   Filter filter_{};
   std::array<bool, kNumLegs> expected_stance_{true, true, true, true};
+  model::RobotKinematics kin_{};  // this frame's kinematics when the caller gave none
 };
 
 }  // namespace steepwalk::estimation

@@ -155,11 +155,31 @@ struct Body {
   RigidBodyInertia inertia{};          ///< in this body's frame
 };
 
-/// Immutable, validated HyQ model. Cheap to copy; holds no heap memory.
-///
-/// Threads: the query functions memoise the last leg kinematics of each leg (a 1 kHz tick asks for the same q many
-/// times: contact points, Jacobians, gravity torques), so one instance must not be queried from two threads at
-/// once; copy it per thread (every steepwalk component owns its copy).
+/// Kinematics of one leg at one configuration q_leg, all in B (SW-MODEL-020): the frames of its three links, the
+/// joint axes, the foot sphere centre and its Jacobian. HyqModel::leg_kinematics() fills it once; the queries that
+/// take a LegKinematics reuse its frames instead of recomputing them (a 1 kHz tick needs the same frames for the
+/// contact points, the Jacobians, the gravity torques and the CoM).
+struct LegKinematics {
+  Vec3 q_leg = Vec3::Zero();                ///< [HAA, HFE, KFE], rad: the configuration these belong to
+  std::array<Mat3, kJointsPerLeg> R_B{};    ///< hipassembly, upperleg, lowerleg frames in B
+  std::array<Vec3, kJointsPerLeg> origin_B{};  ///< joint j's origin (= link j's frame origin), m
+  std::array<Vec3, kJointsPerLeg> axis_B{};    ///< joint j's unit axis
+  Vec3 foot_B = Vec3::Zero();               ///< foot sphere centre, m
+  Mat3 J_B = Mat3::Zero();                  ///< ∂foot_B/∂q_leg (3×3, m/rad); column j belongs to joint j
+};
+
+/// Kinematics of the whole robot at one configuration and base orientation: what one tick computes once at its
+/// start, from the measured q and the IMU's orientation, and shares with every module (SW-TICK-003).
+struct RobotKinematics {
+  JointVector q = JointVector::Zero();          ///< rad
+  std::array<LegKinematics, kNumLegs> legs{};
+  Vec3 gravity_B = Vec3::Zero();                ///< gravity in B, m/s²
+  std::array<Vec3, kNumLegs> gravity_torques{};  ///< each leg's ∂V_leg/∂q_leg for gravity_B, N m
+  Vec3 com_B = Vec3::Zero();                    ///< whole-robot CoM in B, m
+};
+
+/// Immutable, validated HyQ model: every query is a const function of its arguments (no memo, no mutable state),
+/// so one instance is shared by reference between modules and threads. Holds no heap memory.
 class HyqModel {
  public:
   /// Outcome of inverse_kinematics().
@@ -188,6 +208,26 @@ class HyqModel {
                   std::array<Vec3, kNumBodies>& p_B) const noexcept;
 
   // ---- leg kinematics, all in B; q_leg = the leg's [HAA, HFE, KFE] (rad) ----
+
+  /// Frames, foot centre and foot Jacobian of a leg at q_leg (allocation-free; every q-based query below computes
+  /// the same numbers, bit for bit).
+  void leg_kinematics(Leg leg, const Vec3& q_leg, LegKinematics& k) const noexcept;
+  /// leg_kinematics of every leg at q, gravity_B and the leg gravity torques at it, and the whole-robot CoM.
+  void kinematics(const JointVector& q, const Vec3& gravity_B, RobotKinematics& k) const noexcept;
+  /// Point of the foot sphere touching a surface of unit outward normal normal_B: centre − r·n (m).
+  [[nodiscard]] Vec3 contact_point(const LegKinematics& k, const Vec3& normal_B) const noexcept {
+    return k.foot_B - params_.foot_radius * normal_B;
+  }
+  /// ∂(contact point)/∂q_leg in B (3×3, m/rad) for the contact of unit normal normal_B: column j is
+  /// axis_j × (contact − origin_j), the joint columns of contact_jacobian() before the rotation to W.
+  [[nodiscard]] Mat3 contact_jacobian_B(const LegKinematics& k, const Vec3& normal_B) const noexcept;
+  /// leg_gravity_torques at k's configuration.
+  [[nodiscard]] Vec3 leg_gravity_torques(Leg leg, const LegKinematics& k, const Vec3& gravity_B) const noexcept;
+  /// Whole-robot CoM in B from the legs' kinematics (as com(q), whose configuration they are).
+  [[nodiscard]] Vec3 com(const std::array<LegKinematics, kNumLegs>& legs) const noexcept;
+  /// σ_min(J) ≥ s for a 3×3 J (s ≥ 0), decided without a singular value decomposition: JᵀJ − s²I is positive
+  /// semidefinite, tested by its leading principal minors after a pivoted Cholesky step (exact up to rounding).
+  [[nodiscard]] static bool sigma_min_at_least(const Mat3& J, double s) noexcept;
 
   /// Foot sphere centre in B (3, m).
   [[nodiscard]] Vec3 foot_position(Leg leg, const Vec3& q_leg) const noexcept;
@@ -252,13 +292,8 @@ class HyqModel {
   [[nodiscard]] static Vec3 standard_gravity_W() noexcept { return {0.0, 0.0, -kStandardGravity}; }
 
  private:
-  // Frames of a leg's three links in B: R[j], p[j] (p[j] is also joint j's origin); axis_B[j] = joint j's axis.
-  struct LegFrames {
-    std::array<Mat3, kJointsPerLeg> R;
-    std::array<Vec3, kJointsPerLeg> p;
-    std::array<Vec3, kJointsPerLeg> axis_B;
-  };
-  void leg_frames(Leg leg, const Vec3& q_leg, LegFrames& f) const noexcept;
+  // Frames of a leg's three links in B (R_B, origin_B, axis_B of k), without the foot and its Jacobian.
+  void leg_frames(Leg leg, const Vec3& q_leg, LegKinematics& k) const noexcept;
 
   // Leg geometry at q = 0 that the closed-form IK uses (derived from the tree in the constructor).
   struct IkGeometry {
@@ -270,6 +305,7 @@ class HyqModel {
     Eigen::Vector2d upper;  // HFE→KFE and KFE→foot at q = 0 in (e_n, e_a) coordinates
     Eigen::Vector2d lower;
     double kfe_sign;  // +1 if the KFE axis equals the HFE axis, −1 if opposite
+    double beta;      // angle from the upper to the lower leg at q = 0 (the knee's zero), rad
   };
 
   ModelParameters params_;
@@ -277,13 +313,6 @@ class HyqModel {
   std::array<IkGeometry, kNumLegs> ik_{};
   double total_mass_ = 0.0;
 
-  // Memo of leg_frames(): the last q_leg of each leg (compared bit for bit) and its frames.
-  struct LegFramesMemo {
-    bool valid = false;
-    Vec3 q_leg = Vec3::Zero();
-    LegFrames frames{};
-  };
-  mutable std::array<LegFramesMemo, kNumLegs> memo_{};
 };
 
 /// Rotation matrix of URDF rpy angles: Rz(yaw) Ry(pitch) Rx(roll).

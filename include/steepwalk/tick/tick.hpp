@@ -162,6 +162,8 @@ class TickData {
   [[nodiscard]] const safety::SafetyMonitor& safety() const noexcept { return safety_; }
   [[nodiscard]] const gait::StaticWalk& gait() const noexcept { return gait_; }
   [[nodiscard]] const control::WholeBodyController& controller() const noexcept { return wbc_; }
+  /// The kinematics of the last usable frame, which the estimator and the controller shared.
+  [[nodiscard]] const model::RobotKinematics& kinematics() const noexcept { return kinematics_; }
   /// The whole-body controller's input and output of the last controlled tick.
   [[nodiscard]] const control::ControlInput& control_input() const noexcept { return in_; }
   [[nodiscard]] const control::ControlOutput& control_output() const noexcept { return out_; }
@@ -199,6 +201,7 @@ class TickData {
   double pending_walk_m_ = -1.0;  // walk() before the estimator was initialised: applied at initialisation
 
   estimation::SensorFrame frame_{};
+  model::RobotKinematics kinematics_{};  // of frame_, computed once per tick and shared (SW-TICK-003)
   control::ControlInput in_{};
   control::ControlOutput out_{};
   Phase phase_ = Phase::kStand;
