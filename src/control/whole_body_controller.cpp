@@ -4,7 +4,6 @@
 #include <steepwalk/control/swing_leg.hpp>
 
 #include <Eigen/Geometry>
-#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
@@ -396,17 +395,18 @@ void WholeBodyController::compute(const ControlInput& in, const model::RobotKine
         }
       }
       Vec3 q_ref = q_leg;
-      const model::HyqModel::IkStatus ik = model_.inverse_kinematics(l, p_B, q_ref);
+      model::LegKinematics k_ref;  // the leg at its reference (the IK fills it from its own cosines and sines)
+      const model::HyqModel::IkStatus ik = model_.inverse_kinematics(l, p_B, q_ref, &k_ref);
       Vec3 qd_ref = Vec3::Zero();
       if (ik != model::HyqModel::IkStatus::kOk) {
         out.faults |= kFaultReferenceIk;
         if (ik != model::HyqModel::IkStatus::kOutsideJointLimits) q_ref = q_leg;
       }
       if (ik == model::HyqModel::IkStatus::kOk || ik == model::HyqModel::IkStatus::kOutsideJointLimits) {
-        // Rates only away from the stretched-knee singularity: |det J| = σ₁σ₂σ₃ (m³/rad³; ≈ 1e-2 at the stand pose)
-        // is a cheap guard, unlike the σ_min eigen-solve.
-        const Mat3 Jf = model_.foot_jacobian(l, q_ref);
-        if (std::abs(Jf.determinant()) > 1e-6) qd_ref = Jf.partialPivLu().solve(v_B);
+        // q̇_ref = J(q_ref)⁻¹ ṗ_B,ref, the time derivative of the reference (corrected eq. 11). Rates only away from
+        // the stretched-knee singularity: |det J| = σ₁σ₂σ₃ (m³/rad³; ≈ 1e-2 at the stand pose) is a cheap guard.
+        const Mat3& Jf = k_ref.J_B;
+        if (std::abs(Jf.determinant()) > 1e-6) qd_ref = model::solve_3x3(Jf, v_B);
       }
       out.q_ref.segment<3>(3 * leg) = q_ref;
       out.qd_ref.segment<3>(3 * leg) = qd_ref;

@@ -121,7 +121,7 @@ int StateEstimator::estimate_forces(const SensorFrame& s, const model::RobotKine
     } else {
       const Vec3 rhs = model::leg_joints(s.tau, leg) - kin.gravity_torques[i];
       // τ = g_leg − Jᵀ f (the leg is quasi-static, Sec. 4.1): solve Jᵀ x = τ − g_leg, f = −x.
-      const Vec3 f_B = -(J.transpose().partialPivLu().solve(rhs));
+      const Vec3 f_B = -model::solve_3x3(J.transpose(), rhs);
       st.foot_force_W[i] = st.R_WB * f_B;
       st.force_valid[i] = true;
     }
@@ -212,6 +212,12 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
     dt_clamped = true;
   }
 
+  if (!(dt == gains_.dt)) {  // the filter gains of this dt (every tick's at a steady rate: computed once)
+    gains_.dt = dt;
+    gains_.velocity = gain(cfg_.velocity_blend, dt);
+    gains_.position = gain(cfg_.position_blend, dt);
+    gains_.slip = gain(cfg_.slip_filter_blend, dt);
+  }
   Filter f = filter_;
   EstimatorState st = state_;
   const int bad_normals = accept_normals(normal_W, f);
@@ -245,14 +251,10 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
   std::array<Mat3, kNumLegs> lower_R_W{};
   std::array<Vec3, kNumLegs> roll_vel_W{};  // ω_l × r n: the centre velocity of a sphere rolling without slip
   std::array<bool, kNumLegs> stance{};
+  std::array<Vec3, kNumLegs> centre_W{};  // of the feet that stay in stance
   Vec3 p_kept = Vec3::Zero();
   int n_kept = 0;
   const double r = model_.foot_radius();
-  // Centre of a stance foot: the anchor plus the rolling since the latch, r (e(R_l R_l,0ᵀ) × n).
-  auto centre_W = [&](std::size_t i) -> Vec3 {
-    const Eigen::AngleAxisd aa(Mat3(lower_R_W[i] * f.lower_R_W[i].transpose()));
-    return f.anchor_W[i] + r * (aa.angle() * aa.axis()).cross(f.normal_W[i]);
-  };
   for (Leg leg : model::kAllLegs) {
     const auto i = static_cast<std::size_t>(leg);
     const model::LegKinematics& k = kin.legs[i];
@@ -265,8 +267,11 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
     roll_vel_W[i] = r * omega_l.cross(f.normal_W[i]);
     stance[i] = expected_stance_[i] && st.contact[i];
     if (stance[i] && st.stance[i]) {
-      // A stance foot's centre only rolls in W: p_B = centre − R p_foot.
-      p_kept += centre_W(i) - foot_rel_W[i];
+      // A stance foot's centre only rolls in W: the anchor plus the rolling since the latch, r (e(R_l R_l,0ᵀ) × n);
+      // p_B = centre − R p_foot.
+      const Eigen::AngleAxisd aa(Mat3(lower_R_W[i] * f.lower_R_W[i].transpose()));
+      centre_W[i] = f.anchor_W[i] + r * (aa.angle() * aa.axis()).cross(f.normal_W[i]);
+      p_kept += centre_W[i] - foot_rel_W[i];
       ++n_kept;
     }
   }
@@ -281,12 +286,13 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
     if (stance[i] && !st.stance[i]) {
       f.anchor_W[i] = p_latch + foot_rel_W[i];
       f.lower_R_W[i] = lower_R_W[i];
+      centre_W[i] = f.anchor_W[i];  // no rolling yet
       ++touchdowns;
     }
     st.stance[i] = stance[i];
     if (stance[i]) {
       // v_B = v_centre − R J q̇ − ω × R p_foot, v_centre = ω_l × r n for a foot rolling without slip.
-      p_leg += centre_W(i) - foot_rel_W[i];
+      p_leg += centre_W[i] - foot_rel_W[i];
       v_leg += roll_vel_W[i] - foot_vel_rel_W[i] - st.omega_W.cross(foot_rel_W[i]);
       ++n_stance;
     }
@@ -294,14 +300,14 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
   if (n_stance > 0) {
     p_leg /= n_stance;
     v_leg /= n_stance;
-    st.base_vel_W = v_pred + gain(cfg_.velocity_blend, dt) * (v_leg - v_pred);
-    st.base_pos_W = p_pred + gain(cfg_.position_blend, dt) * (p_leg - p_pred);
+    st.base_vel_W = v_pred + gains_.velocity * (v_leg - v_pred);
+    st.base_pos_W = p_pred + gains_.position * (p_leg - p_pred);
   } else {
     st.base_vel_W = v_pred;
     st.base_pos_W = p_pred;
   }
 
-  const double slip_gain = gain(cfg_.slip_filter_blend, dt);
+  const double slip_gain = gains_.slip;
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     st.foot_pos_W[i] = st.base_pos_W + foot_rel_W[i];
     if (st.stance[i]) {

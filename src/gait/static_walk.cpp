@@ -332,14 +332,15 @@ bool StaticWalk::swing_joint_reference(const GaitInput& in, const Vec3& p_W, con
   const Leg l = static_cast<Leg>(leg_);
   const Vec3 p_B = in.R_WB.transpose() * (p_W - in.base_pos_W);
   Vec3 q_leg = leg_vec(in.q, leg_);
-  if (model_.inverse_kinematics(l, p_B, q_leg) != model::HyqModel::IkStatus::kOk) {
+  model::LegKinematics k;
+  if (model_.inverse_kinematics(l, p_B, q_leg, &k) != model::HyqModel::IkStatus::kOk) {
     ++counters_.ik_failures;
     qd_swing_ref_.segment<3>(3 * leg_).setZero();
     qdd_swing_ref_.segment<3>(3 * leg_).setZero();
     return false;
   }
   // The base is held still while a leg swings, so ṗ_B = Rᵀ ṗ_W (docs/gait.md).
-  const Mat3 J = model_.foot_jacobian(l, q_leg);
+  const Mat3& J = k.J_B;
   Vec3 qd_leg = Vec3::Zero();
   Vec3 qdd_leg = Vec3::Zero();
   if (std::abs(J.determinant()) > 1e-6) {

@@ -29,17 +29,18 @@ Mat3 skew(const Vec3& v) noexcept {
   return s;
 }
 
-// Angle wrapped to [−π, π]: std::remainder(a, 2π), which returns a itself for |a| ≤ π (the quotient rounds to 0;
-// π is exactly half of the double 2π), so the libm call is only made for an angle outside.
-double wrap_angle(double a) noexcept { return (a >= -kPi && a <= kPi) ? a : std::remainder(a, 2.0 * kPi); }
+// Angle wrapped to [−π, π]: std::remainder(a, 2π), bit for bit; it returns a itself for |a| ≤ π (the quotient rounds
+// to 0; π is exactly half of the double 2π), so the libm call is only made for an angle more than a turn outside.
+double wrap_angle(double a) noexcept {
+  if (a >= -kPi && a <= kPi) return a;
+  // One turn away (the IK's flipped branch, psi ± π): a ∓ 2π is exact (Sterbenz, |a| ≤ 4π) and is remainder's
+  // answer whenever it lies strictly inside (−π, π) (the quotient then rounds to ±1, no tie).
+  const double b = a > 0.0 ? a - 2.0 * kPi : a + 2.0 * kPi;
+  if (b > -kPi && b < kPi) return b;
+  return std::remainder(a, 2.0 * kPi);
+}
 
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
-
-Eigen::Vector2d rotate2(const Eigen::Vector2d& v, double angle) noexcept {
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
 
 // Triangle side from two sides and the included angle, and the distance from the common vertex of a and b to the
 // third side (the lever arm of a cylinder along that side): S2 p.7, l = a·sin(acos((a² + c² − b²)/(2ac))).
@@ -212,6 +213,7 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
       b.R_parent_joint = rotation_from_rpy(lp.joint_origin[j].rpy);
       b.p_parent_joint = lp.joint_origin[j].xyz;
       b.axis_joint = lp.joint_axis[j];
+      z_axis_[static_cast<std::size_t>(body_index(leg, j))] = b.axis_joint == Vec3::UnitZ();
       b.inertia = lp.link_inertia[j];
       total_mass_ += b.inertia.mass;
     }
@@ -255,25 +257,40 @@ HyqModel::HyqModel(const ModelParameters& p) : params_(p) {
     if (g.upper.norm() < kStructureTol || g.lower.norm() < kStructureTol)
       fail(k, "has a zero-length upper or lower leg");
     g.beta = std::atan2(cross2(g.upper, g.lower), g.upper.dot(g.lower));
+    g.cos_beta = std::cos(g.beta);
+    g.sin_beta = std::sin(g.beta);
+    g.l1 = g.upper.norm();
+    g.l2 = g.lower.norm();
   }
 }
 
 Vec3 HyqModel::foot_offset(Leg leg) const noexcept { return params_.legs[static_cast<int>(leg)].foot_origin.xyz; }
 
 void HyqModel::leg_frames(Leg leg, const Vec3& q_leg, LegKinematics& f) const noexcept {
+  Vec3 c, s;
+  for (int j = 0; j < kJointsPerLeg; ++j) {
+    c[j] = std::cos(q_leg[j]);
+    s[j] = std::sin(q_leg[j]);
+  }
+  leg_frames(leg, q_leg, c, s, f);
+}
+
+void HyqModel::leg_frames(Leg leg, const Vec3& q_leg, const Vec3& cos_q, const Vec3& sin_q,
+                          LegKinematics& f) const noexcept {
   f.q_leg = q_leg;
   Mat3 R_prev = Mat3::Identity();  // the trunk frame is B
   Vec3 p_prev = Vec3::Zero();
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const Body& b = bodies_[body_index(leg, j)];
     const std::size_t u = static_cast<std::size_t>(j);
-    f.origin_B[u] = p_prev + R_prev * b.p_parent_joint;
-    const Mat3 R_joint = R_prev * b.R_parent_joint;
-    if (b.axis_joint == Vec3::UnitZ()) {
-      // HyQ's joints all turn about their frame's z axis: R_joint · Rz(q) by columns, one sincos, no Rodrigues
-      // (this is the innermost loop of every kinematic query of the tick).
-      const double c = std::cos(q_leg[j]);
-      const double s = std::sin(q_leg[j]);
+    // The hip's parent is the trunk (R_prev = I, p_prev = 0): its joint frame is the fixed origin itself.
+    f.origin_B[u] = j == 0 ? b.p_parent_joint : Vec3(p_prev + R_prev * b.p_parent_joint);
+    const Mat3 R_joint = j == 0 ? b.R_parent_joint : Mat3(R_prev * b.R_parent_joint);
+    if (z_axis_[static_cast<std::size_t>(body_index(leg, j))]) {
+      // HyQ's joints all turn about their frame's z axis: R_joint · Rz(q) by columns, no Rodrigues (this is the
+      // innermost loop of every kinematic query of the tick).
+      const double c = cos_q[j];
+      const double s = sin_q[j];
       f.axis_B[u] = R_joint.col(2);
       f.R_B[u].col(0) = c * R_joint.col(0) + s * R_joint.col(1);
       f.R_B[u].col(1) = c * R_joint.col(1) - s * R_joint.col(0);
@@ -289,6 +306,16 @@ void HyqModel::leg_frames(Leg leg, const Vec3& q_leg, LegKinematics& f) const no
 
 void HyqModel::leg_kinematics(Leg leg, const Vec3& q_leg, LegKinematics& k) const noexcept {
   leg_frames(leg, q_leg, k);
+  foot_and_jacobian(leg, k);
+}
+
+void HyqModel::leg_kinematics(Leg leg, const Vec3& q_leg, const Vec3& cos_q, const Vec3& sin_q,
+                              LegKinematics& k) const noexcept {
+  leg_frames(leg, q_leg, cos_q, sin_q, k);
+  foot_and_jacobian(leg, k);
+}
+
+void HyqModel::foot_and_jacobian(Leg leg, LegKinematics& k) const noexcept {
   k.foot_B = k.origin_B[2] + k.R_B[2] * foot_offset(leg);
   for (int j = 0; j < kJointsPerLeg; ++j) {
     const std::size_t u = static_cast<std::size_t>(j);
@@ -371,7 +398,8 @@ double HyqModel::jacobian_sigma_min(Leg leg, const Vec3& q_leg) const noexcept {
   return std::sqrt(std::max(0.0, eig.eigenvalues()[0]));  // ascending order
 }
 
-HyqModel::IkStatus HyqModel::inverse_kinematics(Leg leg, const Vec3& foot_B, Vec3& q_leg) const noexcept {
+HyqModel::IkStatus HyqModel::inverse_kinematics(Leg leg, const Vec3& foot_B, Vec3& q_leg,
+                                                LegKinematics* k) const noexcept {
   if (!foot_B.allFinite()) return IkStatus::kInvalidInput;
   const IkGeometry& g = ik_[static_cast<int>(leg)];
   const Vec3 lo = joint_lower(leg);
@@ -384,20 +412,26 @@ HyqModel::IkStatus HyqModel::inverse_kinematics(Leg leg, const Vec3& foot_B, Vec
   const double x_a = d.dot(g.e_a);
   const Vec3 d_perp = d - x_a * g.e_a;
   const double rho = d_perp.norm();
-  const double psi = rho > 0.0 ? std::atan2(d_perp.dot(g.e_a.cross(g.e_n)), d_perp.dot(g.e_n)) : 0.0;
+  const double psi_x = d_perp.dot(g.e_n);
+  const double psi_y = d_perp.dot(g.e_a.cross(g.e_n));
+  const double psi = rho > 0.0 ? std::atan2(psi_y, psi_x) : 0.0;
   double q0 = wrap_angle(psi);
   double w = rho;
+  double c0 = rho > 0.0 ? psi_x / rho : 1.0;  // cos and sin of q0, from the geometry (no trigonometric call)
+  double s0 = rho > 0.0 ? psi_y / rho : 0.0;
   const double q0_flipped = wrap_angle(psi + kPi);
   if (std::abs(wrap_angle(q0_flipped - mid[0])) < std::abs(wrap_angle(q0 - mid[0]))) {
     q0 = q0_flipped;
     w = -rho;
+    c0 = -c0;
+    s0 = -s0;
   }
 
   // HFE/KFE: planar two-link problem in (e_n(q0), e_a) coordinates; rotation about the HFE axis by θ maps
   // e_n → cos θ e_n + sin θ e_a. Target relative to the HFE origin:
   const Eigen::Vector2d target(w - g.hfe_n, x_a - g.hfe_a);
-  const double l1 = g.upper.norm();
-  const double l2 = g.lower.norm();
+  const double l1 = g.l1;
+  const double l2 = g.l2;
   double c = (target.squaredNorm() - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (c > 1.0 + kCosineSlack || c < -1.0 - kCosineSlack) return IkStatus::kUnreachable;
   c = std::clamp(c, -1.0, 1.0);
@@ -407,11 +441,29 @@ HyqModel::IkStatus HyqModel::inverse_kinematics(Leg leg, const Vec3& foot_B, Vec
   const double knee = std::acos(c);
   double q2 = wrap_angle(g.kfe_sign * (knee - beta));
   const double q2_other = wrap_angle(g.kfe_sign * (-knee - beta));
-  if (std::abs(wrap_angle(q2_other - mid[2])) < std::abs(wrap_angle(q2 - mid[2]))) q2 = q2_other;
-  const Eigen::Vector2d v = g.upper + rotate2(g.lower, g.kfe_sign * q2);
-  const double q1 = std::atan2(cross2(v, target), v.dot(target));
+  double branch = 1.0;  // the chosen q2 is kfe_sign (branch·knee − β)
+  if (std::abs(wrap_angle(q2_other - mid[2])) < std::abs(wrap_angle(q2 - mid[2]))) {
+    q2 = q2_other;
+    branch = -1.0;
+  }
+  // cos and sin of branch·knee − β by the angle difference (sin knee ≥ 0: knee ∈ [0, π]); the lower leg turns by
+  // that angle relative to the upper leg, and q2 = kfe_sign·(that angle).
+  const double sk = std::sqrt(std::max(0.0, 1.0 - c * c));
+  const double c_phi = c * g.cos_beta + branch * sk * g.sin_beta;
+  const double s_phi = branch * sk * g.cos_beta - c * g.sin_beta;
+  const Eigen::Vector2d v =
+      g.upper + Eigen::Vector2d(c_phi * g.lower.x() - s_phi * g.lower.y(), s_phi * g.lower.x() + c_phi * g.lower.y());
+  const double cross_vt = cross2(v, target);
+  const double dot_vt = v.dot(target);
+  const double q1 = std::atan2(cross_vt, dot_vt);
 
   q_leg = Vec3(q0, q1, q2);
+  if (k != nullptr) {
+    const double vt = std::sqrt(v.squaredNorm() * target.squaredNorm());
+    const Vec3 cos_q(c0, vt > 0.0 ? dot_vt / vt : 1.0, c_phi);
+    const Vec3 sin_q(s0, vt > 0.0 ? cross_vt / vt : 0.0, g.kfe_sign * s_phi);
+    leg_kinematics(leg, q_leg, cos_q, sin_q, *k);
+  }
   return within_joint_limits(leg, q_leg) ? IkStatus::kOk : IkStatus::kOutsideJointLimits;
 }
 

@@ -257,7 +257,8 @@ RC_BOOST_PROP(shared_kinematics_equal_the_q_based_queries_bit_for_bit, ()) {
     // The contact Jacobian's joint block is R_WB times contact_jacobian_B.
     const Vec3 n_W = sm::test::gen_unit_vector();
     const sm::ContactJacobian Jc = model().contact_jacobian(leg, q, R_WB, n_W);
-    RC_ASSERT((Jc.block<3, 3>(0, 6 + 3 * static_cast<int>(leg)) - R_WB * model().contact_jacobian_B(l, R_WB.transpose() * n_W))
+    RC_ASSERT((Jc.block<3, 3>(0, 6 + 3 * static_cast<int>(leg)) -
+               R_WB * model().contact_jacobian_B(l, R_WB.transpose() * n_W))
                   .cwiseAbs()
                   .maxCoeff() == 0.0);
   }
@@ -269,7 +270,8 @@ RC_BOOST_PROP(shared_kinematics_equal_the_q_based_queries_bit_for_bit, ()) {
   Vec3 moment = Vec3::Zero();
   for (int b = 0; b < sm::kNumBodies; ++b)
     moment += model().bodies()[static_cast<std::size_t>(b)].inertia.mass *
-              (p[static_cast<std::size_t>(b)] + R[static_cast<std::size_t>(b)] * model().bodies()[static_cast<std::size_t>(b)].inertia.com);
+              (p[static_cast<std::size_t>(b)] +
+               R[static_cast<std::size_t>(b)] * model().bodies()[static_cast<std::size_t>(b)].inertia.com);
   RC_ASSERT((moment / model().total_mass() - k.com_B).norm() <= 1e-15);
 }
 

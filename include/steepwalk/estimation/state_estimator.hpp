@@ -8,7 +8,7 @@
 //
 // Method in brief (per tick, in this order):
 //  1. Foot force (Sec. 4.1, with the leg's own weight removed): f_i,B = −J_i⁻ᵀ(τ_leg,i − g_leg,i(q)) with gravity in
-//     B = R_WBᵀ(0, 0, −9.81); a 3×3 partial-pivot LU solve of J_iᵀ x = τ − g, never an explicit inverse. If
+//     B = R_WBᵀ(0, 0, −9.81); J_iᵀ x = τ − g solved by Cramer's rule (model::solve_3x3), well conditioned below. If
 //     σ_min(J_i) < sigma_min_m the estimate is marked invalid and the last valid one is kept. Rotated to W.
 //  2. Contact: hysteresis (contact_on_N > contact_off_N) plus debounce (contact_debounce_ticks) on n_iᵀ f_i,W.
 //  3. Stance set = expected stance (from the controller) AND contact. A foot's sphere centre is latched in W
@@ -227,6 +227,14 @@ class StateEstimator {
   Filter filter_{};
   std::array<bool, kNumLegs> expected_stance_{true, true, true, true};
   model::RobotKinematics kin_{};  // this frame's kinematics when the caller gave none
+  // The complementary filter's gains 1 − (1 − blend)^(dt / 1 ms) of the last dt.
+  struct Gains {
+    double dt = -1.0;
+    double velocity = 0.0;
+    double position = 0.0;
+    double slip = 0.0;
+  };
+  Gains gains_{};
 };
 
 }  // namespace steepwalk::estimation

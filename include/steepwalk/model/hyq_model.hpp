@@ -25,6 +25,7 @@
 #include <steepwalk/base/fields.hpp>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <numbers>
@@ -160,22 +161,22 @@ struct Body {
 /// take a LegKinematics reuse its frames instead of recomputing them (a 1 kHz tick needs the same frames for the
 /// contact points, the Jacobians, the gravity torques and the CoM).
 struct LegKinematics {
-  Vec3 q_leg = Vec3::Zero();                ///< [HAA, HFE, KFE], rad: the configuration these belong to
-  std::array<Mat3, kJointsPerLeg> R_B{};    ///< hipassembly, upperleg, lowerleg frames in B
+  Vec3 q_leg = Vec3::Zero();                   ///< [HAA, HFE, KFE], rad: the configuration these belong to
+  std::array<Mat3, kJointsPerLeg> R_B{};       ///< hipassembly, upperleg, lowerleg frames in B
   std::array<Vec3, kJointsPerLeg> origin_B{};  ///< joint j's origin (= link j's frame origin), m
   std::array<Vec3, kJointsPerLeg> axis_B{};    ///< joint j's unit axis
-  Vec3 foot_B = Vec3::Zero();               ///< foot sphere centre, m
-  Mat3 J_B = Mat3::Zero();                  ///< ∂foot_B/∂q_leg (3×3, m/rad); column j belongs to joint j
+  Vec3 foot_B = Vec3::Zero();                  ///< foot sphere centre, m
+  Mat3 J_B = Mat3::Zero();                     ///< ∂foot_B/∂q_leg (3×3, m/rad); column j belongs to joint j
 };
 
 /// Kinematics of the whole robot at one configuration and base orientation: what one tick computes once at its
 /// start, from the measured q and the IMU's orientation, and shares with every module (SW-TICK-003).
 struct RobotKinematics {
-  JointVector q = JointVector::Zero();          ///< rad
+  JointVector q = JointVector::Zero();  ///< rad
   std::array<LegKinematics, kNumLegs> legs{};
-  Vec3 gravity_B = Vec3::Zero();                ///< gravity in B, m/s²
+  Vec3 gravity_B = Vec3::Zero();                 ///< gravity in B, m/s²
   std::array<Vec3, kNumLegs> gravity_torques{};  ///< each leg's ∂V_leg/∂q_leg for gravity_B, N m
-  Vec3 com_B = Vec3::Zero();                    ///< whole-robot CoM in B, m
+  Vec3 com_B = Vec3::Zero();                     ///< whole-robot CoM in B, m
 };
 
 /// Immutable, validated HyQ model: every query is a const function of its arguments (no memo, no mutable state),
@@ -242,7 +243,10 @@ class HyqModel {
   /// knees backward, hind knees forward). Writes q_leg (3, rad, each in [−π, π]) on kOk and kOutsideJointLimits;
   /// kUnreachable means the target is out of reach of that HAA branch (the other one lies ≥ 130° outside HyQ's
   /// HAA range).
-  [[nodiscard]] IkStatus inverse_kinematics(Leg leg, const Vec3& foot_B, Vec3& q_leg) const noexcept;
+  /// With k: on kOk and kOutsideJointLimits also the leg's kinematics at the solution (k.J_B the foot Jacobian
+  /// there), from the cosines and sines the closed form already has (no further trigonometric call).
+  [[nodiscard]] IkStatus inverse_kinematics(Leg leg, const Vec3& foot_B, Vec3& q_leg,
+                                            LegKinematics* k = nullptr) const noexcept;
   /// lower ≤ q_leg ≤ upper for all three joints (false for NaN).
   [[nodiscard]] bool within_joint_limits(Leg leg, const Vec3& q_leg) const noexcept;
   [[nodiscard]] Vec3 joint_lower(Leg leg) const noexcept;   ///< rad, [HAA, HFE, KFE]
@@ -292,8 +296,14 @@ class HyqModel {
   [[nodiscard]] static Vec3 standard_gravity_W() noexcept { return {0.0, 0.0, -kStandardGravity}; }
 
  private:
-  // Frames of a leg's three links in B (R_B, origin_B, axis_B of k), without the foot and its Jacobian.
+  // Frames of a leg's three links in B (R_B, origin_B, axis_B of k), without the foot and its Jacobian; the second
+  // form with cos q and sin q given (the IK has them from its geometry).
   void leg_frames(Leg leg, const Vec3& q_leg, LegKinematics& k) const noexcept;
+  void leg_frames(Leg leg, const Vec3& q_leg, const Vec3& cos_q, const Vec3& sin_q, LegKinematics& k) const noexcept;
+  void leg_kinematics(Leg leg, const Vec3& q_leg, const Vec3& cos_q, const Vec3& sin_q,
+                      LegKinematics& k) const noexcept;
+  // k.foot_B and k.J_B from k's frames.
+  void foot_and_jacobian(Leg leg, LegKinematics& k) const noexcept;
 
   // Leg geometry at q = 0 that the closed-form IK uses (derived from the tree in the constructor).
   struct IkGeometry {
@@ -306,14 +316,27 @@ class HyqModel {
     Eigen::Vector2d lower;
     double kfe_sign;  // +1 if the KFE axis equals the HFE axis, −1 if opposite
     double beta;      // angle from the upper to the lower leg at q = 0 (the knee's zero), rad
+    double cos_beta;
+    double sin_beta;
+    double l1;  // |upper|, |lower|, m
+    double l2;
   };
 
   ModelParameters params_;
   std::array<Body, kNumBodies> bodies_{};
   std::array<IkGeometry, kNumLegs> ik_{};
+  std::array<bool, kNumBodies> z_axis_{};  // the body's joint turns about its frame's z axis (all of HyQ's)
   double total_mass_ = 0.0;
-
 };
+
+/// x with A x = b for a 3×3 A, by Cramer's rule: x_k = det(A with column k replaced by b) / det A, each determinant
+/// a triple product. For the well-conditioned leg Jacobians of the tick (σ_min ≥ 0.02 m/rad, condition < 50) it is as
+/// accurate as a pivoted LU at a fifth of the instructions. A singular A gives a non-finite x.
+[[nodiscard]] inline Vec3 solve_3x3(const Mat3& A, const Vec3& b) noexcept {
+  const Vec3 c12 = A.col(1).cross(A.col(2));
+  const double det = A.col(0).dot(c12);
+  return Vec3(b.dot(c12), A.col(0).dot(b.cross(A.col(2))), A.col(0).dot(A.col(1).cross(b))) / det;
+}
 
 /// Rotation matrix of URDF rpy angles: Rz(yaw) Ry(pitch) Rx(roll).
 [[nodiscard]] Mat3 rotation_from_rpy(const Vec3& rpy) noexcept;
