@@ -1,5 +1,5 @@
 // Internal: the fixed-size fast path of Solver<N, M> for problems of exactly N variables and M rows (the GRF
-// problems, issue 2 §4). Not a public header.
+// problems; SW-QP-080, its instruction targets in docs/performance.md). Not a public header.
 //
 // What it does (and why it is cheap):
 //   1. H = LLᵀ by a fixed-size Cholesky; a pivot ≤ kPivotTol·max H_ii (semidefinite, or a NaN/inf in the lower

@@ -1,6 +1,6 @@
 // Dense dual active-set QP solver (solver.hpp).
 //
-// Problem: minimise ½xᵀHx + gᵀx  s.t.  lo ≤ Cx ≤ hi,  xlo ≤ x ≤ xhi  (issue 2 §3; the GRF problems of paper eq. 6-8).
+// Problem: minimise ½xᵀHx + gᵀx  s.t.  lo ≤ Cx ≤ hi,  xlo ≤ x ≤ xhi  (SW-QP-001; the GRF problems of paper eq. 6-8).
 //
 // Constraints. Constraint k < m is row k of C, k ≥ m the bound on x[k − m]; neither is ever formed as a dense
 // row (a bound's normal is ±e_j, used by index). A two-sided row is one constraint: when it enters the active set
