@@ -312,28 +312,35 @@ auto Solver<MaxN, MaxM>::Workspace::stop_in_setup() noexcept -> CoreStatus {
   return CoreStatus::kMaxIterations;
 }
 
-// warm_src: constraints to start from (nullptr/0: cold). On kInfeasible, ymul/zmul hold the Farkas certificate.
+// The dual active-set core on the factor in L (H or H + ρI) with linear term geff. warm_src: constraints to
+// start from (nullptr/0: cold). On kInfeasible, ymul/zmul hold the Farkas certificate.
 template <int MaxN, int MaxM>
 auto Solver<MaxN, MaxM>::Workspace::core(const ActiveConstraint* warm_src, int warm_n) noexcept -> CoreStatus {
   init_j();
+  clear_active_set();
+  if (const auto stop = add_equalities()) return *stop;
+  if (const auto stop = add_warm_start(warm_src, warm_n)) return *stop;
+  if (const auto stop = make_dual_feasible()) return *stop;
+  return dual_iterations();
+}
+
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::clear_active_set() noexcept {
   q = 0;
   set_aside = 0;
   for (Index k = 0; k < n + m; ++k) pos(k) = -1;
+}
 
-  // Equalities first; a dependent one must agree with the earlier ones (a = Nr ⇒ aᵀx = rᵀb on the face).
+// Start face, part 1: every equality (never dropped later). A dependent one (a = Nr ⇒ aᵀx = rᵀb on the face) must
+// agree with the earlier ones; one that does not is a contradiction when its Farkas certificate verifies.
+template <int MaxN, int MaxM>
+auto Solver<MaxN, MaxM>::Workspace::add_equalities() noexcept -> std::optional<CoreStatus> {
   for (Index k = 0; k < n + m; ++k) {
     if (!is_equality(k)) continue;
     compute_d(k, 1.0);
     if (dependent) {
       compute_r();
-      double implied = 0.0, scale = std::abs(lo_of(k));
-      for (int i = 0; i < q; ++i) {
-        const double b = rhs(act_k(i), act_sigma(i));
-        implied += r(i) * b;
-        scale = std::max(scale, std::abs(r(i) * b));
-      }
-      const double mismatch = lo_of(k) - implied;
-      if (std::abs(mismatch) > 1e-9 * (1.0 + scale)) {
+      if (const double mismatch = equality_mismatch(k); mismatch != 0.0) {
         build_farkas(k, 1.0, mismatch > 0 ? 1.0 : -1.0);
         if (farkas_valid()) return CoreStatus::kInfeasible;
       }
@@ -344,7 +351,27 @@ auto Solver<MaxN, MaxM>::Workspace::core(const ActiveConstraint* warm_src, int w
     add_active(k, 1.0, true);
     ++iterations;
   }
-  // Warm-start constraints, added like equalities.
+  return std::nullopt;
+}
+
+// For a dependent equality k (r = R⁻¹d₁ current): lo_k − Σ r_i b_i when it exceeds 1e-9·(1 + max(|lo_k|,
+// |r_i b_i|)), else 0.
+template <int MaxN, int MaxM>
+double Solver<MaxN, MaxM>::Workspace::equality_mismatch(Index k) const noexcept {
+  double implied = 0.0, scale = std::abs(lo_of(k));
+  for (int i = 0; i < q; ++i) {
+    const double b = rhs(act_k(i), act_sigma(i));
+    implied += r(i) * b;
+    scale = std::max(scale, std::abs(r(i) * b));
+  }
+  const double mismatch = lo_of(k) - implied;
+  return std::abs(mismatch) > 1e-9 * (1.0 + scale) ? mismatch : 0.0;
+}
+
+// Start face, part 2: the warm-start constraints, added like equalities (dependent ones are skipped).
+template <int MaxN, int MaxM>
+auto Solver<MaxN, MaxM>::Workspace::add_warm_start(const ActiveConstraint* warm_src, int warm_n) noexcept
+    -> std::optional<CoreStatus> {
   for (int w = 0; w < warm_n; ++w) {
     const ActiveConstraint& ac = warm_src[w];
     const Index k = ac.index;
@@ -359,17 +386,17 @@ auto Solver<MaxN, MaxM>::Workspace::core(const ActiveConstraint* warm_src, int w
     add_active(k, sigma, false);
     ++iterations;
   }
-  // Face optimum; drop inequalities with negative multipliers until dual feasible.
+  return std::nullopt;
+}
+
+// Start face, part 3: x, u on the face optimum; drop inequalities with negative multipliers until dual feasible
+// (the S-pair the dual method starts from).
+template <int MaxN, int MaxM>
+auto Solver<MaxN, MaxM>::Workspace::make_dual_feasible() noexcept -> std::optional<CoreStatus> {
   for (;;) {
     active_rhs(nvec);
     face_solve(geff, nvec, x, u);
-    int worst = -1;
-    double umax = 0.0;
-    for (int i = 0; i < q; ++i) umax = std::max(umax, std::abs(u(i)));
-    double worst_u = -1e-14 * (1.0 + umax);
-    for (int i = 0; i < q; ++i) {
-      if (!act_eq(i) && u(i) < worst_u) worst_u = u(i), worst = i;
-    }
+    const int worst = most_negative_multiplier();
     if (worst < 0) break;
     if (iterations >= iteration_limit) return CoreStatus::kMaxIterations;  // x, u: the current face's optimum
     drop_active(worst);
@@ -378,66 +405,105 @@ auto Solver<MaxN, MaxM>::Workspace::core(const ActiveConstraint* warm_src, int w
   for (int i = 0; i < q; ++i) {
     if (!act_eq(i)) u(i) = std::max(u(i), 0.0);
   }
+  return std::nullopt;
+}
 
-  // Goldfarb–Idnani iterations.
+// The active inequality whose multiplier is the most negative below −1e-14·(1 + max |u_i|); −1 when none.
+template <int MaxN, int MaxM>
+int Solver<MaxN, MaxM>::Workspace::most_negative_multiplier() const noexcept {
+  int worst = -1;
+  double umax = 0.0;
+  for (int i = 0; i < q; ++i) umax = std::max(umax, std::abs(u(i)));
+  double worst_u = -1e-14 * (1.0 + umax);
+  for (int i = 0; i < q; ++i) {
+    if (!act_eq(i) && u(i) < worst_u) worst_u = u(i), worst = i;
+  }
+  return worst;
+}
+
+// Goldfarb–Idnani iterations: the most violated constraint enters until none is left.
+template <int MaxN, int MaxM>
+auto Solver<MaxN, MaxM>::Workspace::dual_iterations() noexcept -> CoreStatus {
   for (;;) {
     double sigma = 1.0;
     const Index k = most_violated(sigma);
     if (k < 0) return CoreStatus::kOptimal;
-    const double b = rhs(k, sigma);
-    double u_plus = 0.0;
-    for (;;) {
-      if (iterations >= iteration_limit) return CoreStatus::kMaxIterations;
-      ++iterations;
-      compute_d(k, sigma);
-      compute_r();
-      if (dependent && implied_satisfied(b)) {
-        // a = N r, so on the face aᵀx = Σ r_i b_i exactly: the violation measured at x is round-off in x at a
-        // degenerate vertex (more active constraints than the face can carry), not a constraint to add. Any
-        // multiplier already moved onto a (u_plus, from partial steps that left x unchanged) is handed back to
-        // the active normals through a = N r, which keeps Hx + g = N u.
-        fold_pending(u_plus);
-        pos(k) = -3;
-        ++set_aside;
-        break;
-      }
-      double t1 = kInf;
-      int l = -1;
-      for (int i = 0; i < q; ++i) {
-        if (!act_eq(i) && r(i) > 0.0) {
-          const double ratio = u(i) / r(i);
-          if (ratio < t1) t1 = ratio, l = i;
-        }
-      }
-      double t2 = kInf;
-      if (!dependent) {
-        compute_z();
-        const double slack = normal_dot(k, sigma, x) - b;
-        t2 = std::max(0.0, -slack / d2_norm2);
-      }
-      if (t1 == kInf && t2 == kInf) {
-        build_farkas(k, sigma, 1.0);
-        if (farkas_valid()) return CoreStatus::kInfeasible;
-        // a ∈ span N and aᵀx = b holds on the face up to round-off: a degenerate vertex, not a contradiction.
-        // Set k aside until the active set loses a constraint.
-        fold_pending(u_plus);
-        pos(k) = -3;
-        ++set_aside;
-        break;
-      }
-      const double t = std::min(t1, t2);
-      if (t2 < kInf) x.head(n) += t * zstep.head(n);
-      for (int i = 0; i < q; ++i) u(i) -= t * r(i);
-      u_plus += t;
-      if (t2 <= t1) {
-        add_active(k, sigma, false);
-        u(q - 1) = u_plus;
-        break;
-      }
-      u(l) = 0.0;
-      drop_active(l);
+    if (const auto stop = enter(k, sigma)) return *stop;
+  }
+}
+
+// Steps towards the violated constraint (k, σ): partial steps (t₁) drop the blocking active constraint, the full
+// step (t₂) adds k. A dependent k leaves without entering (degenerate vertex), or proves infeasibility.
+template <int MaxN, int MaxM>
+auto Solver<MaxN, MaxM>::Workspace::enter(Index k, double sigma) noexcept -> std::optional<CoreStatus> {
+  const double b = rhs(k, sigma);
+  double u_plus = 0.0;  // the multiplier moved onto k so far
+  for (;;) {
+    if (iterations >= iteration_limit) return CoreStatus::kMaxIterations;
+    ++iterations;
+    compute_d(k, sigma);
+    compute_r();
+    if (dependent && implied_satisfied(b)) {
+      // a = N r, so on the face aᵀx = Σ r_i b_i exactly: the violation measured at x is round-off in x at a
+      // degenerate vertex (more active constraints than the face can carry), not a constraint to add. Any
+      // multiplier already moved onto a (u_plus, from partial steps that left x unchanged) is handed back to
+      // the active normals through a = N r, which keeps Hx + g = N u.
+      set_aside_pending(k, u_plus);
+      return std::nullopt;
+    }
+    int l = -1;
+    const double t1 = partial_step(l);
+    const double t2 = dependent ? kInf : full_step(k, sigma, b);
+    if (t1 == kInf && t2 == kInf) {
+      build_farkas(k, sigma, 1.0);
+      if (farkas_valid()) return CoreStatus::kInfeasible;
+      // a ∈ span N and aᵀx = b holds on the face up to round-off: a degenerate vertex, not a contradiction.
+      // Set k aside until the active set loses a constraint.
+      set_aside_pending(k, u_plus);
+      return std::nullopt;
+    }
+    const double t = std::min(t1, t2);
+    if (t2 < kInf) x.head(n) += t * zstep.head(n);
+    for (int i = 0; i < q; ++i) u(i) -= t * r(i);
+    u_plus += t;
+    if (t2 <= t1) {
+      add_active(k, sigma, false);
+      u(q - 1) = u_plus;
+      return std::nullopt;
+    }
+    u(l) = 0.0;
+    drop_active(l);
+  }
+}
+
+// Partial step t₁ = min u_i / r_i over the active inequalities with r_i > 0, attained at l; +inf when none.
+template <int MaxN, int MaxM>
+double Solver<MaxN, MaxM>::Workspace::partial_step(int& l) const noexcept {
+  double t1 = kInf;
+  for (int i = 0; i < q; ++i) {
+    if (!act_eq(i) && r(i) > 0.0) {
+      const double ratio = u(i) / r(i);
+      if (ratio < t1) t1 = ratio, l = i;
     }
   }
+  return t1;
+}
+
+// Full step t₂ = (b − aᵀx)/aᵀz ≥ 0 along the primal step z (into zstep; aᵀz = ‖d₂‖²) for an independent a.
+template <int MaxN, int MaxM>
+double Solver<MaxN, MaxM>::Workspace::full_step(Index k, double sigma, double b) noexcept {
+  compute_z();
+  const double slack = normal_dot(k, sigma, x) - b;
+  return std::max(0.0, -slack / d2_norm2);
+}
+
+// The pending constraint k is set aside (pos = −3) until the active set next shrinks; its multiplier u_plus goes
+// back to the active normals.
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::set_aside_pending(Index k, double u_plus) noexcept {
+  fold_pending(u_plus);
+  pos(k) = -3;
+  ++set_aside;
 }
 
 // One step of iterative refinement on the active face (true H factored in L): (x, u) += face_solve(rs, −rp).

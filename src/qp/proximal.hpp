@@ -73,34 +73,40 @@ void Solver<MaxN, MaxM>::Workspace::eigen_extremes(double& min_eig, double& norm
   }
 }
 
+// Semidefinite H: non-convex below −nonconvex_tolerance·‖H‖₂, else proximal-point iterations on the factor of
+// H + ρI.
 template <int MaxN, int MaxM>
 void Solver<MaxN, MaxM>::Workspace::solve_semidefinite(const ActiveConstraint* warm_src, int warm_n) noexcept {
   double min_eig = 0.0, norm2 = 0.0;
   eigen_extremes(min_eig, norm2);
-  if (min_eig < -settings.nonconvex_tolerance * norm2) {
-    result.status = Status::kNonConvex;
-    result.min_eigenvalue = min_eig;
-    detail::write_message(result.message, "non-convex: min eigenvalue of H is %.6g (< -%g * ||H|| = %.6g)", min_eig,
-                          settings.nonconvex_tolerance, -settings.nonconvex_tolerance * norm2);
-    publish_zero(n, m);
-    result.kkt = kkt_residuals(*p, x_out.get(), y_out.get(), z_out.get(), settings.infinity);
-    return;
-  }
+  if (min_eig < -settings.nonconvex_tolerance * norm2) return finish_non_convex(min_eig, norm2);
   const double rho = detail::kProxRel * std::max(norm2, 1.0);
   if (!cholesky(rho)) {
     // Cannot happen for a PSD H (pivots ≥ ρ); kept as a guard against round-off in huge matrices.
     result.status = Status::kSolvedInaccurate;
     detail::write_message(result.message, "solved-inaccurate: Cholesky of H + rho*I failed (rho = %g)", rho);
-    publish_zero(n, m);
-    result.kkt = kkt_residuals(*p, x_out.get(), y_out.get(), z_out.get(), settings.infinity);
-    return;
+    return publish_zero(n, m);
   }
+  proximal_point(rho, warm_src, warm_n);
+}
+
+// The ending for an indefinite H: its smallest eigenvalue (SW-QP-004) and finite zeros.
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::finish_non_convex(double min_eig, double norm_h) noexcept {
+  result.status = Status::kNonConvex;
+  result.min_eigenvalue = min_eig;
+  detail::write_message(result.message, "non-convex: min eigenvalue of H is %.6g (< -%g * ||H|| = %.6g)", min_eig,
+                        settings.nonconvex_tolerance, -settings.nonconvex_tolerance * norm_h);
+  publish_zero(n, m);
+}
+
+// Outer iterations x_{k+1} = argmin ½xᵀHx + gᵀx + (ρ/2)‖x − x_k‖² on the factor of H + ρI in L, each warm-started
+// from the previous outer active set, which the warm buffer holds.
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::proximal_point(double rho, const ActiveConstraint* warm_src, int warm_n) noexcept {
   xk.head(n).setZero();
-  double best_kkt = kInf;
-  bool have_best = false;
-  // best_snap holds the best certified candidate; the previous outer active set is kept separately in
-  // the warm buffer (as the next outer start).
-  VecN& x_prev = hx;  // scratch: the previous outer iterate
+  ProxBest best;
+  VecN& x_prev = hx;  // scratch: this outer iteration's prox iterate (the polish may move x)
   const ActiveConstraint* src = warm_src;
   int src_n = warm_n;
   int prev_q = -1;
@@ -110,47 +116,60 @@ void Solver<MaxN, MaxM>::Workspace::solve_semidefinite(const ActiveConstraint* w
     const CoreStatus cs = core(src, src_n);
     if (cs == CoreStatus::kInfeasible) return finish_infeasible();
     if (cs == CoreStatus::kMaxIterations) {
-      if (have_best) restore(best_snap);
+      if (best.have) restore(best_snap);
       return finish_max_iterations();
     }
-    // Unbounded ray test on the prox step.
-    for (Index i = 0; i < n; ++i) zstep(i) = x(i) - xk(i);
-    {
-      const RayCheck rc = check_unbounded_ray(*p, zstep.head(n), settings.infinity, settings.kkt_tolerance);
-      if (rc.valid) {
-        Vector& dir = dir_out.sized(n);
-        dir = zstep.head(n) / zstep.head(n).template lpNorm<Eigen::Infinity>();
-        map_multipliers(u, ymul, zmul);
-        publish(x, ymul, zmul);
-        result.status = Status::kUnbounded;
-        detail::write_message(result.message, "unbounded: ray d with g'd = %.3g (relative), H d = %.2g", rc.descent,
-                              rc.curvature);
-        store_active_set();
-        return;
-      }
-    }
-    // Certificate of the prox iterate itself with the true H.
-    map_multipliers(u, ymul, zmul);
-    const double k_prox = certify(x, ymul, zmul).max();
-    const bool settled = (q == prev_q) && same_active_as_warm();
-    store_active_set();  // next outer start (and warm start of the next solve)
-    prev_q = q;
+    if (finish_if_ray()) return;
     x_prev.head(n) = x.head(n);
-    if (k_prox < best_kkt) best_kkt = k_prox, save(best_snap), have_best = true;
-    if (k_prox > settings.kkt_tolerance && (settled || outer % 10 == 0)) {
-      // Polish on the current face with the true H (delta form around the prox iterate).
-      polish();
-      map_multipliers(u, ymul, zmul);
-      const double k_pol = certify(x, ymul, zmul).max();
-      if (k_pol < best_kkt) best_kkt = k_pol, save(best_snap), have_best = true;
-    }
-    if (best_kkt <= settings.kkt_tolerance) break;
+    judge_outer_iterate(outer, prev_q, best);
+    if (best.kkt <= settings.kkt_tolerance) break;
     xk.head(n) = x_prev.head(n);
     src = warm.data();
     src_n = warm_count;
   }
   restore(best_snap);
   finish_solved();
+}
+
+// The prox step x − x_k tested as an unbounded ray with check_unbounded_ray() (for an unbounded problem the prox
+// steps line up with the ray); true when it passed and kUnbounded is published.
+template <int MaxN, int MaxM>
+bool Solver<MaxN, MaxM>::Workspace::finish_if_ray() noexcept {
+  for (Index i = 0; i < n; ++i) zstep(i) = x(i) - xk(i);
+  const RayCheck rc = check_unbounded_ray(*p, zstep.head(n), settings.infinity, settings.kkt_tolerance);
+  if (!rc.valid) return false;
+  Vector& dir = dir_out.sized(n);
+  dir = zstep.head(n) / zstep.head(n).template lpNorm<Eigen::Infinity>();
+  map_multipliers(u, ymul, zmul);
+  publish(x, ymul, zmul);
+  result.status = Status::kUnbounded;
+  detail::write_message(result.message, "unbounded: ray d with g'd = %.3g (relative), H d = %.2g", rc.descent,
+                        rc.curvature);
+  store_active_set();
+  return true;
+}
+
+// The candidates of one outer iteration, judged by their certificate with the true H: the prox iterate and, when
+// its active set repeats the previous one's (or every 10th iteration), its polish on that face. The active set is
+// stored as the next outer start (and warm start of the next solve).
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::judge_outer_iterate(int outer, int& prev_q, ProxBest& best) noexcept {
+  map_multipliers(u, ymul, zmul);
+  const double k_prox = certify(x, ymul, zmul).max();
+  const bool settled = (q == prev_q) && same_active_as_warm();
+  store_active_set();
+  prev_q = q;
+  keep_if_better(k_prox, best);
+  if (k_prox > settings.kkt_tolerance && (settled || outer % 10 == 0)) {
+    polish();  // delta form around the prox iterate
+    map_multipliers(u, ymul, zmul);
+    keep_if_better(certify(x, ymul, zmul).max(), best);
+  }
+}
+
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::keep_if_better(double kkt, ProxBest& best) noexcept {
+  if (kkt < best.kkt) best.kkt = kkt, save(best_snap), best.have = true;
 }
 
 // The warm buffer holds the previous outer active set; true when the current set equals it.

@@ -95,29 +95,39 @@ bool Solver<MaxN, MaxM>::Workspace::solve_fast(const ProblemView& pv, bool warm_
   }
 }
 
+// The fast path, else the general path on validated input.
 template <int MaxN, int MaxM>
 const Result& Solver<MaxN, MaxM>::Workspace::solve(const ProblemView& pv, bool warm_start) noexcept {
   if (solve_fast(pv, warm_start)) return result;
   result = Result{};
   result.status = Status::kInvalidInput;
   p = &pv;
-  if (!validate(pv)) {
-    n = std::clamp<Index>(pv.n(), 0, max_n);
-    m = std::clamp<Index>(pv.m(), 0, max_m);
-    publish_zero(pv.n(), pv.m());
-    result.kkt = kkt_residuals(pv, x_out.get(), y_out.get(), z_out.get(), settings.infinity);
-    p = nullptr;
-    return result;
+  if (validate(pv)) {
+    solve_general(warm_start);
+  } else {
+    reject_input();
   }
-  n = pv.n();
-  m = pv.m();
+  p = nullptr;
+  return result;
+}
+
+// Invalid input: finite zeros of the sizes given (within the capacity) and their certificate.
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::reject_input() noexcept {
+  n = std::clamp<Index>(p->n(), 0, max_n);
+  m = std::clamp<Index>(p->m(), 0, max_m);
+  publish_zero(p->n(), p->m());
+}
+
+// The general path on validated input: the strictly convex method when H has a Cholesky factor, else the
+// proximal-point one; an unsatisfactory warm answer is replaced by a cold one.
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::solve_general(bool warm_start) noexcept {
+  n = p->n();
+  m = p->m();
   iterations = 0;
   iteration_limit = settings.max_iterations > 0 ? settings.max_iterations : static_cast<int>(50 * (n + m) + 1000);
-  for (Index i = 0; i < m; ++i) {
-    double s = 0.0;
-    for (Index j = 0; j < n; ++j) s += pv.C(i, j) * pv.C(i, j);
-    inv_norm(i) = s > 0.0 ? 1.0 / std::sqrt(s) : 1.0;
-  }
+  scale_rows();
   const ActiveConstraint* warm_src = nullptr;
   int warm_n = 0;
   if (warm_start && have_warm) {
@@ -128,29 +138,28 @@ const Result& Solver<MaxN, MaxM>::Workspace::solve(const ProblemView& pv, bool w
   dir_out.sized(n).setZero();
 
   const bool strict = cholesky(0.0);
+  solve_from(strict, warm_src, warm_n);
+  if (warm_n > 0 && result.status != Status::kSolved && result.status != Status::kNonConvex &&
+      result.status != Status::kPrimalInfeasible) {
+    // A warm start must not answer worse than a cold one (solver.hpp, SW-QP-103): on badly conditioned problems
+    // the warm face can end uncertified, or with a ray that passes the relative ray test while a cold start
+    // certifies an optimum. Such a warm answer is replaced by a cold solve (the iteration count goes on: the limit
+    // is per solve). A verified Farkas certificate is kept.
+    result.outer_iterations = 0;
+    dir_out.sized(n).setZero();
+    solve_from(strict, nullptr, 0);
+  }
+  result.iterations = iterations;
+  result.active_count = active_out_count;
+}
+
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::solve_from(bool strict, const ActiveConstraint* warm_src, int warm_n) noexcept {
   if (strict) {
     solve_strict(warm_src, warm_n);
   } else {
     solve_semidefinite(warm_src, warm_n);
   }
-  if (warm_n > 0 && result.status != Status::kSolved && result.status != Status::kNonConvex &&
-      result.status != Status::kPrimalInfeasible) {
-    // A warm start must not answer worse than a cold one (solver.hpp): on badly conditioned problems the warm
-    // face can end uncertified, or with a ray that passes the relative ray test while a cold start certifies an
-    // optimum. Such a warm answer is replaced by a cold solve (the iteration count goes on: the limit is per
-    // solve). A verified Farkas certificate is kept.
-    result.outer_iterations = 0;
-    dir_out.sized(n).setZero();
-    if (strict) {
-      solve_strict(nullptr, 0);
-    } else {
-      solve_semidefinite(nullptr, 0);
-    }
-  }
-  result.iterations = iterations;
-  result.active_count = active_out_count;
-  p = nullptr;
-  return result;
 }
 
 // ---- Solver ----------------------------------------------------------------------------------------------------

@@ -72,20 +72,12 @@ void Solver<MaxN, MaxM>::Workspace::publish(const VecN& xx, const VecM& yy, cons
   xo = xx.head(n);
   yo = yy.head(m);
   zo = zz.head(n);
-  // No status ever carries a non-finite vector (a guard: the iterates stay finite for valid input, but an
-  // overflow in a huge, badly scaled problem must not reach the caller as NaN). Such entries become 0 and the
-  // certificate below judges what is left.
-  if (!(xo.allFinite() && yo.allFinite() && zo.allFinite())) {
-    xo = xo.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
-    yo = yo.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
-    zo = zo.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
-    known = nullptr;
-  }
+  if (scrub_non_finite(xo, yo, zo)) known = nullptr;  // the certificate below judges what is left
   result.kkt = known != nullptr ? *known : kkt_residuals(*p, xo, yo, zo, settings.infinity);
   result.objective = objective_at(xo);
 }
 
-// Finite zeros of consistent sizes for failure statuses that have no iterate.
+// Finite zeros of consistent sizes, and their certificate, for failure statuses that have no iterate.
 template <int MaxN, int MaxM>
 void Solver<MaxN, MaxM>::Workspace::publish_zero(Index nn, Index mm) noexcept {
   const Index n_out = std::clamp<Index>(nn, 0, max_n);
@@ -96,6 +88,7 @@ void Solver<MaxN, MaxM>::Workspace::publish_zero(Index nn, Index mm) noexcept {
   dir_out.sized(n_out).setZero();
   result.objective = 0.0;
   active_out_count = 0;
+  result.kkt = kkt_residuals(*p, x_out.get(), y_out.get(), z_out.get(), settings.infinity);
 }
 
 template <int MaxN, int MaxM>
@@ -144,6 +137,7 @@ void Solver<MaxN, MaxM>::Workspace::finish_solved(const KktResiduals* known) noe
   template Solver<N, M>::Workspace::Workspace(int, int, const Settings&);                     \
   template bool Solver<N, M>::Workspace::validate(const ProblemView&) noexcept;               \
   template void Solver<N, M>::Workspace::publish_zero(Index, Index) noexcept;                 \
+  template void Solver<N, M>::Workspace::scale_rows() noexcept;                               \
   template bool Solver<N, M>::Workspace::cholesky(double) noexcept;                           \
   template void Solver<N, M>::Workspace::solve_strict(const ActiveConstraint*, int) noexcept; \
   template void Solver<N, M>::Workspace::solve_semidefinite(const ActiveConstraint*, int) noexcept;

@@ -21,7 +21,7 @@
 //   workspace.cpp    construction and the publishing of answers,
 //   active_set.hpp   the dual active-set core for strictly convex H (and the factorisation of H or H + ρI),
 //   proximal.hpp     the proximal-point outer loop for semidefinite H,
-//   validation.hpp   input validation,
+//   validation.hpp   input validation, the row scaling and the cleaning of published vectors,
 //   solver.cpp       solve(): the fast path and the choice of method; the Solver<> members.
 // The library compiles them as two translation units: solver.cpp, which instantiates Solver<> and with it the
 // members defined inline here, and workspace.cpp, which includes the three .hpp files above and instantiates the
@@ -38,6 +38,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace steepwalk::qp {
@@ -236,22 +237,55 @@ struct Solver<MaxN, MaxM>::Workspace {
   bool cholesky(double shift) noexcept;
   CoreStatus stop_in_setup() noexcept;
   CoreStatus core(const ActiveConstraint* warm_src, int warm_n) noexcept;
+  void clear_active_set() noexcept;
+  std::optional<CoreStatus> add_equalities() noexcept;
+  [[nodiscard]] double equality_mismatch(Index k) const noexcept;
+  std::optional<CoreStatus> add_warm_start(const ActiveConstraint* warm_src, int warm_n) noexcept;
+  std::optional<CoreStatus> make_dual_feasible() noexcept;
+  [[nodiscard]] int most_negative_multiplier() const noexcept;
+  CoreStatus dual_iterations() noexcept;
+  std::optional<CoreStatus> enter(Index k, double sigma) noexcept;
+  [[nodiscard]] double partial_step(int& l) const noexcept;
+  double full_step(Index k, double sigma, double b) noexcept;
+  void set_aside_pending(Index k, double u_plus) noexcept;
   void refine() noexcept;
   void solve_strict(const ActiveConstraint* warm_src, int warm_n) noexcept;
   KktResiduals refined_certificate() noexcept;
 
   // ---- the proximal-point outer loop for semidefinite H (proximal.hpp) ---------------------------------------
   void eigen_extremes(double& min_eig, double& norm2) noexcept;
+  // The best candidate of the outer iterations so far: its certificate with the true H (the candidate is best_snap).
+  struct ProxBest {
+    double kkt = kInf;
+    bool have = false;
+  };
   void solve_semidefinite(const ActiveConstraint* warm_src, int warm_n) noexcept;
+  void finish_non_convex(double min_eig, double norm_h) noexcept;
+  void proximal_point(double rho, const ActiveConstraint* warm_src, int warm_n) noexcept;
+  bool finish_if_ray() noexcept;
+  void judge_outer_iterate(int outer, int& prev_q, ProxBest& best) noexcept;
+  void keep_if_better(double kkt, ProxBest& best) noexcept;
   [[nodiscard]] bool same_active_as_warm() const noexcept;
   void polish() noexcept;
 
-  // ---- input validation (validation.hpp) --------------------------------------------------------------------
+  // ---- input validation, row scaling, cleaning of outputs (validation.hpp)
+  // --------------------------------------------------------------------
   bool validate(const ProblemView& pv) noexcept;
+  bool valid_sizes(const ProblemView& pv) noexcept;
+  bool valid_entries(const ProblemView& pv, double& hmax) noexcept;
+  bool entry_ok(double v, const char* name, Index i, Index j, bool matrix) noexcept;
+  bool valid_bounds(const ProblemView& pv) noexcept;
+  bool bound_ok(double v, const char* name, Index i) noexcept;
+  bool valid_symmetry(const ProblemView& pv, double hmax) noexcept;
+  void scale_rows() noexcept;
+  static bool scrub_non_finite(Vector& xo, RowVector& yo, Vector& zo) noexcept;
 
   // ---- solve (solver.cpp) -----------------------------------------------------------------------------------
   bool solve_fast(const ProblemView& pv, bool warm_start) noexcept;
   const Result& solve(const ProblemView& pv, bool warm_start) noexcept;
+  void reject_input() noexcept;
+  void solve_general(bool warm_start) noexcept;
+  void solve_from(bool strict, const ActiveConstraint* warm_src, int warm_n) noexcept;
 };
 
 }  // namespace steepwalk::qp
