@@ -191,29 +191,10 @@ bool Solver<MaxN, MaxM>::Workspace::same_active_as_warm() const noexcept {
 template <int MaxN, int MaxM>
 void Solver<MaxN, MaxM>::Workspace::polish() noexcept {
   const Index nk = n + q;
+  polish_system(nk);
+  // Gaussian elimination of K with complete pivoting, applied to kb alike (column permutation in pcol), up to the
+  // first pivot ≤ kLuPivotTol·max |K_ij|: the rank.
   auto KK = K.topLeftCorner(nk, nk);
-  KK.setZero();
-  KK.topLeftCorner(n, n) = p->H;
-  for (int i = 0; i < q; ++i) {
-    const Index k = act_k(i);
-    const double sg = act_sigma(i);
-    if (k < m) {
-      for (Index j = 0; j < n; ++j) KK(j, n + i) = KK(n + i, j) = sg * p->C(k, j);
-    } else {
-      KK(k - m, n + i) = KK(n + i, k - m) = sg;
-    }
-  }
-  for (Index i = 0; i < n; ++i) kb(i) = -(p->H.row(i).dot(x.head(n)) + p->g(i));
-  for (int i = 0; i < q; ++i) {
-    const Index k = act_k(i);
-    const double w = act_sigma(i) * u(i);
-    if (k < m) {
-      for (Index j = 0; j < n; ++j) kb(j) += w * p->C(k, j);
-    } else {
-      kb(k - m) += w;
-    }
-    kb(n + i) = -(normal_dot(k, act_sigma(i), x) - rhs(k, act_sigma(i)));
-  }
   for (Index i = 0; i < nk; ++i) pcol(i) = static_cast<int>(i);
   double kmax = 0.0;
   for (Index j = 0; j < nk; ++j)
@@ -243,6 +224,49 @@ void Solver<MaxN, MaxM>::Workspace::polish() noexcept {
     }
     ++rank;
   }
+  back_substitute(nk, rank);
+  for (Index i = 0; i < nk; ++i) {
+    const Index var = pcol(i);
+    if (var < n) {
+      x(var) += ksol(i);
+    } else {
+      u(var - n) -= ksol(i);
+    }
+  }
+}
+
+// K = [H N; Nᵀ 0] and kb = −[Hx + g − Nu; Nᵀx − b] for the active face (the columns of N are the oriented normals).
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::polish_system(Index nk) noexcept {
+  auto KK = K.topLeftCorner(nk, nk);
+  KK.setZero();
+  KK.topLeftCorner(n, n) = p->H;
+  for (int i = 0; i < q; ++i) {
+    const Index k = act_k(i);
+    const double sg = act_sigma(i);
+    if (k < m) {
+      for (Index j = 0; j < n; ++j) KK(j, n + i) = KK(n + i, j) = sg * p->C(k, j);
+    } else {
+      KK(k - m, n + i) = KK(n + i, k - m) = sg;
+    }
+  }
+  for (Index i = 0; i < n; ++i) kb(i) = -(p->H.row(i).dot(x.head(n)) + p->g(i));
+  for (int i = 0; i < q; ++i) {
+    const Index k = act_k(i);
+    const double w = act_sigma(i) * u(i);
+    if (k < m) {
+      for (Index j = 0; j < n; ++j) kb(j) += w * p->C(k, j);
+    } else {
+      kb(k - m) += w;
+    }
+    kb(n + i) = -(normal_dot(k, act_sigma(i), x) - rhs(k, act_sigma(i)));
+  }
+}
+
+// ksol from the triangular factor: the first `rank` unknowns by back substitution, the ones beyond it 0.
+template <int MaxN, int MaxM>
+void Solver<MaxN, MaxM>::Workspace::back_substitute(Index nk, Index rank) noexcept {
+  const auto KK = K.topLeftCorner(nk, nk);
   for (Index i = nk - 1; i >= 0; --i) {
     if (i >= rank) {
       ksol(i) = 0.0;
@@ -251,14 +275,6 @@ void Solver<MaxN, MaxM>::Workspace::polish() noexcept {
     double s = kb(i);
     for (Index j = i + 1; j < rank; ++j) s -= KK(i, j) * ksol(j);
     ksol(i) = s / KK(i, i);
-  }
-  for (Index i = 0; i < nk; ++i) {
-    const Index var = pcol(i);
-    if (var < n) {
-      x(var) += ksol(i);
-    } else {
-      u(var - n) -= ksol(i);
-    }
   }
 }
 

@@ -267,6 +267,8 @@ struct Solver<MaxN, MaxM>::Workspace {
   void keep_if_better(double kkt, ProxBest& best) noexcept;
   [[nodiscard]] bool same_active_as_warm() const noexcept;
   void polish() noexcept;
+  void polish_system(Index nk) noexcept;
+  void back_substitute(Index nk, Index rank) noexcept;
 
   // ---- input validation, row scaling, cleaning of outputs (validation.hpp)
   // --------------------------------------------------------------------
