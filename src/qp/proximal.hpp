@@ -203,9 +203,11 @@ void Solver<MaxN, MaxM>::Workspace::polish() noexcept {
   for (Index s = 0; s < nk; ++s) {
     Index bi = s, bj = s;
     double bv = 0.0;
-    for (Index j = s; j < nk; ++j)
-      for (Index i = s; i < nk; ++i)
+    for (Index j = s; j < nk; ++j) {
+      for (Index i = s; i < nk; ++i) {
         if (std::abs(KK(i, j)) > bv) bv = std::abs(KK(i, j)), bi = i, bj = j;
+      }
+    }
     if (!(bv > detail::kLuPivotTol * kmax)) break;
     if (bi != s) {
       KK.row(s).swap(KK.row(bi));

@@ -61,14 +61,18 @@ bool Solver<MaxN, MaxM>::Workspace::valid_entries(const ProblemView& pv, double&
                   (pv.C.size() == 0 || pv.C.cwiseAbs().template maxCoeff<Eigen::PropagateNaN>() <= big);
   if (ok) return true;
   const Index nn = pv.n(), mm = pv.m();
-  for (Index j = 0; j < nn; ++j)
-    for (Index i = 0; i < nn; ++i)
+  for (Index j = 0; j < nn; ++j) {
+    for (Index i = 0; i < nn; ++i) {
       if (!entry_ok(pv.H(i, j), "H", i, j, true)) return false;
+    }
+  }
   for (Index i = 0; i < nn; ++i)
     if (!entry_ok(pv.g(i), "g", i, 0, false)) return false;
-  for (Index j = 0; j < pv.C.cols(); ++j)
-    for (Index i = 0; i < mm; ++i)
+  for (Index j = 0; j < pv.C.cols(); ++j) {
+    for (Index i = 0; i < mm; ++i) {
       if (!entry_ok(pv.C(i, j), "C", i, j, true)) return false;
+    }
+  }
   return true;
 }
 
@@ -131,7 +135,7 @@ bool Solver<MaxN, MaxM>::Workspace::valid_symmetry(const ProblemView& pv, double
   const Index nn = pv.n();
   const double sym_tol = settings.symmetry_tolerance * (1.0 + hmax);
   if ((pv.H - pv.H.transpose()).cwiseAbs().maxCoeff() <= sym_tol) return true;
-  for (Index j = 0; j < nn; ++j)
+  for (Index j = 0; j < nn; ++j) {
     for (Index i = j + 1; i < nn; ++i) {
       if (std::abs(pv.H(i, j) - pv.H(j, i)) > sym_tol) {
         return detail::write_message(result.message,
@@ -140,6 +144,7 @@ bool Solver<MaxN, MaxM>::Workspace::valid_symmetry(const ProblemView& pv, double
                false;
       }
     }
+  }
   return true;
 }
 
