@@ -66,10 +66,10 @@ struct Result {
   bool fast_path = false;           ///< the answer came from the fixed-size fast path (Settings::use_fast_path)
 };
 
-/// Dense dual active-set solver (see src/qp/solver.cpp for the algorithm). MaxN/MaxM = Eigen::Dynamic gives a
-/// solver whose workspace is allocated once, at construction, for max_n × max_m; fixed MaxN/MaxM make every buffer
-/// fixed-capacity (the workspace is one object, allocated at construction). Explicitly instantiated for
-/// <Dynamic, Dynamic>, <12, 20> and <9, 15>.
+/// Dense dual active-set solver (the algorithm: src/qp/workspace.hpp and the files it lists). MaxN/MaxM =
+/// Eigen::Dynamic gives a solver whose workspace is allocated once, at construction, for max_n × max_m; fixed MaxN/MaxM
+/// make every buffer fixed-capacity (the workspace is one object, allocated at construction). Explicitly instantiated
+/// for <Dynamic, Dynamic>, <12, 20> and <9, 15>.
 template <int MaxN = Eigen::Dynamic, int MaxM = Eigen::Dynamic>
 class Solver {
  public:
