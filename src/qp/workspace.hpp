@@ -270,8 +270,7 @@ struct Solver<MaxN, MaxM>::Workspace {
   void polish_system(Index nk) noexcept;
   void back_substitute(Index nk, Index rank) noexcept;
 
-  // ---- input validation, row scaling, cleaning of outputs (validation.hpp)
-  // --------------------------------------------------------------------
+  // ---- input validation, row scaling, cleaning of outputs (validation.hpp) ---------------------------------
   bool validate(const ProblemView& pv) noexcept;
   bool valid_sizes(const ProblemView& pv) noexcept;
   bool valid_entries(const ProblemView& pv, double& hmax) noexcept;
