@@ -19,7 +19,7 @@ if(STEEPWALK_MUJOCO_LIBRARY AND STEEPWALK_MUJOCO_INCLUDE_DIR)
 endif()
 # ---- end sim ------------------------------------------------------------------------------------------------------
 
-# ---- the whole tick through the C ABI (issue 3 §5) ----------------------------------------------------------------
+# ---- the whole tick through the C ABI (SW-PERF-001) ----------------------------------------------------------------
 if(TARGET steepwalk_testing)
   add_executable(bench_abi_tick abi_tick.cpp)
   target_include_directories(bench_abi_tick PRIVATE ${PROJECT_SOURCE_DIR}/tests/control)

@@ -1,4 +1,4 @@
-// Simulator speed (issue 4, "Performance"): 1 ms control periods per wall-clock second of HyQ held by the stiff
+// Simulator speed (SW-SIM-012; docs/performance.md): 1 ms control periods per wall-clock second of HyQ held by the stiff
 // joint PD in the 50° groove with 4 foot contacts (μ = 1), our simulator next to MuJoCo 2.2 on an MJCF written from
 // the same model (sim::hyq_mjcf: foot spheres, the two walls as planes, MuJoCo's default Newton solver and Euler
 // integrator at 1 kHz), measured in the same run, alternating in rounds. Usage: bench_sim_groove [periods (default

@@ -26,7 +26,7 @@ endfunction()
 
 steepwalk_add_fuzzer(fuzz_qp SOURCES fuzz_qp.cpp LIBS steepwalk::qp)
 
-# The C ABI (src/abi/, shared library target `steepwalk`) arrives with issue 3; the target appears once it exists.
+# The C ABI (src/abi/, shared library target `steepwalk`).
 if(TARGET steepwalk)
   # (src/abi/CMakeLists.txt drops --no-undefined under clang's sanitizers: the executable provides the runtimes.)
   steepwalk_add_fuzzer(fuzz_abi SOURCES fuzz_abi.cpp LIBS steepwalk steepwalk::model)

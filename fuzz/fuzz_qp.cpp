@@ -767,12 +767,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   dump(d);
   switch (d.kind) {
     case 1: {
-      qp::GrfSolver4 solver(12, 20, d.settings);
+      qp::FixedSolver12x20 solver(12, 20, d.settings);
       run(d, solver, "Solver<12,20>");
       break;
     }
     case 2: {
-      qp::GrfSolver3 solver(9, 15, d.settings);
+      qp::FixedSolver9x15 solver(9, 15, d.settings);
       run(d, solver, "Solver<9,15>");
       break;
     }

@@ -1,4 +1,4 @@
-# steepwalk::sim — the multibody simulator core (issue 4): spatial algebra, ABA/RNEA/CRBA dynamics of a floating-base
+# steepwalk::sim — the multibody simulator core (SW-SIM-*): spatial algebra, ABA/RNEA/CRBA dynamics of a floating-base
 # tree, integrators, and the MJCF writer for the MuJoCo cross-check. Depends on steepwalk::model (the HyQ numbers) and
 # Eigen; never on the controller. Headers live in sim/include/steepwalk/sim/.
 steepwalk_add_module(sim SOURCES src/dynamics.cpp src/integrator.cpp src/mjcf.cpp src/terrain.cpp src/contact.cpp src/simulator.cpp src/stand.cpp DEPS steepwalk::model Eigen3::Eigen)

@@ -604,6 +604,32 @@ requirements:
       validation); abi_misuse (the same through sw_create)
     tests: [tick_config, abi_misuse]
 
+  - id: SW-BUILD-004
+    statement: >-
+      The module graph is checked on the sources too: every #include line of a module's headers and sources
+      (include/steepwalk/<module>/, src/<module>/, sim/) names only headers of the modules its link line may name
+      (SW-BUILD-003); only the C ABI, the simulator and the harness include the ABI's header steepwalk/steepwalk.h;
+      no core module includes a CGAL, FCL or MuJoCo header. A violation fails build_module_graph with the file, the
+      line and the rule.
+    source: >-
+      the link graph alone let a header dependency through (the safety monitor included steepwalk.h for the fault
+      bits while linking only the model)
+    verification: >-
+      test — build_module_graph over the whole tree; build_module_graph_selftest: an invented tree with the ABI's
+      header in safety, control including gait, CGAL in the core and a mutable model member is reported on each,
+      and a clean tree is not
+    tests: [build_module_graph, build_module_graph_selftest]
+  - id: SW-ABI-030
+    statement: >-
+      The fault bits are one vocabulary, defined once in the plain-C header steepwalk/faults.h (plain C, no
+      dependency), which steepwalk.h includes and which the safety monitor, the whole-body controller and the tick
+      use directly; no core module includes steepwalk.h, and no module maps one set of bits onto another.
+    source: "the safety module had included the C ABI's header for the bits; the ABI mapped the controller's own bits"
+    verification: >-
+      test — build_module_graph (no core module but the ABI includes steepwalk.h); abi_c_consumer compiles
+      steepwalk.h, and with it faults.h, as C
+    tests: [build_module_graph, abi_c_consumer]
+
   - id: SW-BASE-001
     statement: >-
       Every configuration-time check of the core uses one contract idiom (steepwalk/base/contract.hpp): a failed
@@ -708,7 +734,8 @@ requirements:
     tests: [control_groove, control_grf_properties]
   - id: SW-CTRL-011
     statement: >-
-      Optionally (off by default) the joint-torque limits are hard QP rows |J_iᵀ f_i| ≤ τ_max(q); they are added
+      The joint-torque limits are hard QP rows |J_iᵀ f_i| ≤ torque_limit_row_fraction · τ_max(q) (on by default,
+      the tested configuration SW-TICK-010; off in the paper's cost-only handling, preset paper); they are added
       lazily (a second, 8c-row solve warm-started from the 5c-row answer only when that answer violates a limit), so
       the option costs one torque check per tick unless a limit binds.
     source: "paper Sec. 5.3 (found too expensive there); issue 3 §1"
@@ -1324,8 +1351,8 @@ requirements:
     tests: [safety_monitor, safety_properties]
   - id: SW-SAFE-015
     statement: >-
-      The SW_FAULT_* values the monitor uses are those of include/steepwalk/steepwalk.h (the header is included, not
-      copied); level_name() gives "continue", "degraded", "damping", "safe_stop" and "unknown".
+      The SW_FAULT_* values the monitor uses are those of the plain-C header steepwalk/faults.h that the C ABI's header
+      includes (SW-ABI-030; included, not copied); level_name() gives "continue", "degraded", "damping", "safe_stop" and "unknown".
     source: "brief (must use exactly those bit values)"
     verification: test — safety_monitor/bit_values_are_the_abi_header; static_asserts in src/safety
     tests: [safety_monitor]
@@ -2115,9 +2142,10 @@ requirements:
     tests: [abi_misuse]
   - id: SW-HARN-130
     statement: >-
-      harness::run_walk writes the run's torque-limit mode into the controller's sw_create file (model.torque_limit_model:
-      none for --torque-limits off, lever for lever; the default urdf otherwise), so the controller bounds its torques by
-      the limits of the actuators the simulated robot has.
+      harness::run_walk writes the run's torque-limit mode into the controller's configuration (model.torque_limit_model:
+      none for --torque-limits off, lever for lever; nothing for the default urdf), so the controller bounds its torques
+      by the limits of the actuators the simulated robot has; the text goes to sw_create_from_yaml and, when not empty,
+      to the output directory's controller.yaml.
     source: "issue 5 §3; docs/groove.md (--torque-limits)"
     verification: "test: harness_stand the_torque_limit_mode_reaches_the_controller (controller.yaml per mode; a colliding model section fails creation); harness_accept_groove60-limits-off walks with the controller's limits off; harness_accept_groove50-lever reports the lever walk"
     tests: [harness_stand, harness_accept_groove60-limits-off, harness_accept_groove50-lever]

@@ -215,7 +215,7 @@ def make_report(out_dir, quiet=False):
         ".pass{color:#060;font-weight:bold}.fail{color:#b00;font-weight:bold}img{max-width:100%}</style>",
         "</head><body>",
         f"<h1>{title}</h1>",
-        "<p>Judged from the simulator's ground truth only (issue 5 section 3); the controller was driven through its "
+        "<p>Judged from the simulator's ground truth only (SW-HARN-002 ... 006); the controller was driven through its "
         "C ABI. Options: " + html.escape(json.dumps(o)) + "</p>",
         "<h2>Criteria</h2>",
         "<table><tr><th>criterion</th><th>value</th><th>required</th><th>result</th><th>detail</th></tr>",

@@ -1,4 +1,4 @@
-# steepwalk::harness — the groove-walk harness (issue 5 §2–§3): the simulator and the controller closed in a loop
+# steepwalk::harness — the groove-walk harness (SW-HARN-*): the simulator and the controller closed in a loop
 # through the controller's C ABI only, the ground-truth judge, the CSV logs and summary.json. Links exactly
 # steepwalk::sim, steepwalk::model and the C ABI library steepwalk::steepwalk (tests/spec/check_module_graph.py).
 # Headers in sim/harness/include/steepwalk/harness/. run.cpp is the only source that calls sw_* functions.

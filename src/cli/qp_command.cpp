@@ -9,8 +9,8 @@
 //   count nothing with --collect-atstart=no: they switch instrumentation, not collection.
 //
 // Solvers (--solver): `dense` (default) is one DenseSolver sized for the largest n and m in the file; `fixed`
-// sends each problem to the smallest fixed-size GRF solver that holds it (GrfSolver3 = Solver<9, 15>, then
-// GrfSolver4 = Solver<12, 20>) and fails for anything larger. With --warm every problem starts from the active set
+// sends each problem to the smallest fixed-size GRF solver that holds it (Solver<9, 15>, then
+// Solver<12, 20>) and fails for anything larger. With --warm every problem starts from the active set
 // left by the previous problem in file order (for `fixed`: the previous problem given to the same solver).
 #include "args.hpp"
 #include "command.hpp"
@@ -176,8 +176,8 @@ class SolverBank {
 
   SolverKind kind_;
   std::optional<qp::DenseSolver> dense_;
-  std::optional<qp::GrfSolver3> grf3_;
-  std::optional<qp::GrfSolver4> grf4_;
+  std::optional<qp::FixedSolver9x15> grf3_;
+  std::optional<qp::FixedSolver12x20> grf4_;
   int last_ = 0;
   std::string description_;
 };

@@ -1,4 +1,4 @@
-// `steepwalk sim`: runs the simulator's stiff-PD stand (issue 4) and prints one JSON object. No controller is
+// `steepwalk sim`: runs the simulator's stiff-PD stand (SW-SIM-040 … 042) and prints one JSON object. No controller is
 // involved: the joints are held by a PD on the sensor readings (sim/include/steepwalk/sim/stand.hpp).
 #include "args.hpp"
 #include "command.hpp"

@@ -30,7 +30,7 @@ qp::Settings qp_settings(const GrfSettings& c) {
 }  // namespace
 
 void contact_tangents(const Vec3& normal_W, const Vec3& walk_direction_W, Vec3& t1_W, Vec3& t2_W) noexcept {
-  // t₁: the walking direction projected on the contact plane (issue 3 §1), so the pyramid's edges follow the
+  // t₁: the walking direction projected on the contact plane (SW-CTRL-010), so the pyramid's edges follow the
   // walk; degenerate directions fall back to e_x, then e_y (never both within 1e-6 of a unit n).
   const std::array<Vec3, 3> candidates{walk_direction_W, Vec3::UnitX(), Vec3::UnitY()};
   for (const Vec3& d : candidates) {
@@ -119,8 +119,8 @@ GrfSettings GrfSettings::from(const ControllerConfig& c) noexcept {
 
 GrfOptimizer::GrfOptimizer(const GrfSettings& settings) : settings_(settings) {
   const qp::Settings s = qp_settings(settings_);
-  solver4_ = std::make_unique<qp::GrfSolver4>(12, 20, s);
-  solver3_ = std::make_unique<qp::GrfSolver3>(9, 15, s);
+  solver4_ = std::make_unique<GrfSolver4>(12, 20, s);
+  solver3_ = std::make_unique<GrfSolver3>(9, 15, s);
   dense_ = std::make_unique<qp::DenseSolver>(kMaxVariables, kMaxRows, s);
   // Size every buffer once at its capacity so later resizes stay in place.
   A_.setZero(6, kMaxVariables);

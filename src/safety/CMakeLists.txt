@@ -1,2 +1,2 @@
-# steepwalk::safety — the per-tick safety monitor (issue 3 §3; docs/safety.md). Depends on model for joint limits.
+# steepwalk::safety — the per-tick safety monitor (SW-SAFE-*; docs/safety.md). Depends on model for joint limits.
 steepwalk_add_module(safety SOURCES safety_monitor.cpp DEPS steepwalk::base steepwalk::model)

@@ -19,7 +19,7 @@ if(STEEPWALK_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set_target_properties(abi_c_consumer PROPERTIES LINKER_LANGUAGE CXX)
 endif()
 add_test(NAME abi_c_consumer COMMAND abi_c_consumer ${CMAKE_CURRENT_BINARY_DIR}/groove_fixture.txt)
-steepwalk_test_properties(abi_c_consumer REQS SW-ABI-001 SW-ABI-002 SW-ABI-020 SW-CTRL-033 LABELS abi TIMEOUT 300)
+steepwalk_test_properties(abi_c_consumer REQS SW-ABI-001 SW-ABI-002 SW-ABI-020 SW-ABI-030 SW-CTRL-033 LABELS abi TIMEOUT 300)
 set_tests_properties(abi_c_consumer PROPERTIES FIXTURES_REQUIRED abi_groove)
 
 add_test(NAME abi_c_consumer_inscribed

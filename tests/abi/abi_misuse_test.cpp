@@ -1,4 +1,4 @@
-// The C ABI's misuse battery (issue 3 §4): NULL pointers, calls out of order, bad terrain, NaN anywhere, bad
+// The C ABI's misuse battery (SW-ABI-003 … 011): NULL pointers, calls out of order, bad terrain, NaN anywhere, bad
 // configuration files, e-stop and clearing — every call returns its documented status, every sw_command is fully
 // written with finite torques, nothing crashes, and the counters say what happened. sw_step allocates nothing.
 #define BOOST_TEST_MODULE abi_misuse

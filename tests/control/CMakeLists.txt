@@ -1,4 +1,4 @@
-# tests for steepwalk::control (helper "control"); each ctest lists the requirement IDs of spec/drafts/control.yaml
+# tests for steepwalk::control (helper "control"); each ctest lists the requirement IDs of spec/requirements.yaml
 # it is evidence for.
 find_package(yaml-cpp REQUIRED)
 
@@ -46,8 +46,8 @@ steepwalk_add_test(control_swing
   LABELS control unit
   TIMEOUT 60)
 
-# Slope-estimate error (issue 5 §3, helper walk4): the diamond pyramid against a believed normal 18° off, and the
-# static analysis of the 3-foot stances at a believed 68° (spec/drafts/walk4.yaml).
+# Slope-estimate error (SW-CTRL-120 … 122): the diamond pyramid against a believed normal 18° off, and the
+# static analysis of the 3-foot stances at a believed 68° (spec/requirements.yaml).
 steepwalk_add_test(control_normal_error
   SOURCES control_normal_error_test.cpp
   LIBS steepwalk::control steepwalk::gait steepwalk_testing

@@ -1,4 +1,4 @@
-// Slope-estimate error (issue 5 §3; the paper's Sec. 4.2.1: μ = 0.5 in the controller against an estimated μ = 1
+// Slope-estimate error (SW-CTRL-120 … 122; the paper's Sec. 4.2.1: μ = 0.5 in the controller against an estimated μ = 1
 // "ensured a tolerance to slope estimation errors of up to 18°"). The controller is given wall normals turned away
 // from the true ones about the groove axis, as the harness's "steeper" mode does (each wall believed at θ + δ).
 //
@@ -142,7 +142,7 @@ BOOST_AUTO_TEST_CASE(diamond_pyramid_keeps_forces_inside_the_true_cone) {
   }
 }
 
-// Static analysis of the +18° case (issue 5 §3): smallest uniform torque-limit fraction s for which some CoM in the
+// Static analysis of the +18° case (SW-CTRL-122): smallest uniform torque-limit fraction s for which some CoM in the
 // 3-foot support triangle has certified forces in the believed cones (the circumscribed pyramid, the most
 // permissive of the three, and the default diamond) with |τ| ≤ s τ_max(q) and a wrench residual within 1 % of m g; also
 // at the gait's CoM target.

@@ -1,7 +1,7 @@
 // The swing-leg law (swing_leg.hpp) and the bumpless stance entry (config.hpp, stance_entry_blend_s):
 //  - the leg's joint-space inertia against the simulator's independent CRBA;
 //  - the two swing laws' formulas, through the controller;
-//  - the root cause of the swing-knee oscillation (issue 5 §3, seeds 5, 8, 9): a linear analysis of one leg
+//  - the root cause of the swing-knee oscillation (the groove50 acceptance seeds 5, 8, 9): a linear analysis of one leg
 //    (M(q) at the swing pose, first-order torque lag, sensor delay, 1 kHz sampling) in which the paper's K_sw, D_sw
 //    diverge for the lags a real robot carries and the inertia-scaled law converges for all of them;
 //  - a leg that touches down starts with zero PD error and ends on the Sec. 3.1 reference;

@@ -1,4 +1,4 @@
-# Tests for steepwalk::estimation (requirements SW-EST-0xx, drafted in spec/drafts/estimation.yaml). The truth
+# Tests for steepwalk::estimation (requirements SW-EST-0xx, in spec/requirements.yaml). The truth
 # comes from the model alone: sensor frames are synthesised from known forces and base motion.
 steepwalk_add_test(estimation_forces
   SOURCES estimation_forces_test.cpp

@@ -1,4 +1,4 @@
-// Closed loop in the simulator (sim/, issue 4): HyQ held by a stiff joint PD on the sensor readings while the
+// Closed loop in the simulator (sim/, SW-SIM-040): HyQ held by a stiff joint PD on the sensor readings while the
 // base is moved slowly (the stance references follow IK of the world-fixed feet), the simulator's sensor noise
 // on. The estimator runs on the sensor frames only; its base displacement, velocity, foot forces and contacts
 // are compared with the simulator's ground truth, on flat ground and on a 30° slope.
@@ -58,7 +58,7 @@ template <typename NormalOf>
 StandStats run_stand(const ss::Terrain& terrain, NormalOf normal_of, double duration_s, double sway_m) {
   const HyqModel& m = hyq();
   ss::SimulatorOptions o;
-  o.sensors.enabled = true;  // issue 4 default noise: q 1e-4 rad, q̇ 1e-2 rad/s, τ 0.5 N m, IMU …
+  o.sensors.enabled = true;  // the simulator's default noise (SW-SIM-044): q 1e-4 rad, q̇ 1e-2 rad/s, τ 0.5 N m, IMU …
   o.seed = 7;
   o.contact.mu_static = 1.0;  // the paper's estimated μ (Sec. 5.1): vertical feet forces hold on the 30° slope
   o.contact.mu_kinetic = 1.0;

@@ -1,4 +1,4 @@
-# tests for steepwalk::gait (helper "gait"); each ctest lists the requirement IDs of spec/drafts/gait.yaml it is
+# tests for steepwalk::gait (helper "gait"); each ctest lists the requirement IDs of spec/requirements.yaml it is
 # evidence for.
 steepwalk_add_test(gait_unit
   SOURCES gait_unit_test.cpp

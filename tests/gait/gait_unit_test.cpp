@@ -242,7 +242,7 @@ BOOST_AUTO_TEST_CASE(unload_and_load_ramps) {
   BOOST_TEST(!r.ctrl.stance[u]);
   BOOST_REQUIRE(r.run_until(5.0, [&] { return r.walk.phase() == Phase::kLoad; }));
   const double f_td = r.ctrl.f_max_N[u];
-  BOOST_TEST(f_td == 0.0);  // Sec. 3.2 / issue 5: load from 0 to 10 m
+  BOOST_TEST(f_td == 0.0);  // Sec. 3.2 / SW-GAIT-007: load from 0 to 10 m
   const double t_load0 = r.t - kDt;
   BOOST_TEST(r.ctrl.stance[u]);
   prev = f_td;
@@ -415,7 +415,7 @@ BOOST_AUTO_TEST_CASE(contact_before_the_apex_is_ignored) {
   BOOST_TEST((r.walk.phase() == Phase::kSwing));
 }
 
-// Sec. 3.3 / issue 5: no ground → a defined event, the search stops at the limit (or σ_min / workspace).
+// Sec. 3.3 / SW-GAIT-010: no ground → a defined event, the search stops at the limit (or σ_min / workspace).
 BOOST_AUTO_TEST_CASE(no_ground_search_is_a_defined_event) {
   Rig r;
   r.robot.no_ground = true;

@@ -1,6 +1,5 @@
 # tests for the groove-walk harness (sim/harness, `steepwalk groove`, scripts/report); requirement IDs SW-HARN-*
-# (spec/drafts/harness.yaml). The walk acceptance tests of issue 5 §3 are drafted in acceptance/ and not registered
-# yet (the walk does not exist).
+# (spec/requirements.yaml). The acceptance walks are in acceptance/ (Release only).
 steepwalk_add_test(harness_unit
   SOURCES harness_unit_test.cpp
   LIBS steepwalk::harness Boost::unit_test_framework

@@ -115,7 +115,7 @@ def check_schema(exe, work, c):
             v = s[key]
             c.check(isinstance(v, typ) and (typ is bool or not isinstance(v, bool)), f"summary.json {key} is {typ}")
     c.check(sorted(s["slip_per_foot_m"]) == sorted(LEGS), "slip_per_foot_m has the four feet")
-    c.check([x["name"] for x in s["criteria"]] == CRITERIA, "criteria are the seven of issue 5 §3")
+    c.check([x["name"] for x in s["criteria"]] == CRITERIA, "criteria are the seven of the acceptance judge (SW-HARN-002 ... 006)")
     for x in s["criteria"]:
         c.check(set(x) >= {"name", "value", "relation", "threshold", "pass", "detail"}, f"criterion {x['name']} complete")
     c.check(s["pass"] == all(x["pass"] for x in s["criteria"]), "pass is the conjunction of the criteria")

@@ -387,7 +387,7 @@ BOOST_AUTO_TEST_CASE(variant_names_map_to_the_abi_and_the_walk_time_is_the_paper
   BOOST_TEST(harness::abi_variant_name("gravity-comp") == "gravity_compensation");
   BOOST_TEST(harness::abi_variant_name("wbc") == "wbc");
   BOOST_CHECK_THROW(harness::abi_variant_name("fast"), std::invalid_argument);
-  // 2.5 m at 2·stepLoff per 44 s cycle: 500 s (issue 5 §2).
+  // 2.5 m at 2·stepLoff per 44 s cycle: 500 s (SW-HARN-001).
   BOOST_TEST(harness::nominal_walk_time_s(2.5) == 500.0, boost::test_tools::tolerance(1e-12));
 }
 

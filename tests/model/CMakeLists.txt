@@ -1,4 +1,4 @@
-# Tests for steepwalk::model (requirements SW-MODEL-0xx, drafted in spec/drafts/model.yaml). The reference values
+# Tests for steepwalk::model (requirements SW-MODEL-0xx, in spec/requirements.yaml). The reference values
 # come from shared/hyq/hyq_model.yaml, read at run time with yaml-cpp ($STEEPWALK_SHARED_DIR, set by ctest).
 find_package(yaml-cpp REQUIRED)
 

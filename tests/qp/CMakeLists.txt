@@ -1,5 +1,5 @@
 # tests for steepwalk::qp — solver and certificate (helper "solver"); each ctest lists the requirement IDs
-# (spec/drafts/qp-solver.yaml) it is evidence for.
+# (spec/requirements.yaml) it is evidence for.
 steepwalk_add_test(qp_solver_unit
   SOURCES test_solver_unit.cpp
   LIBS steepwalk::qp steepwalk_testing

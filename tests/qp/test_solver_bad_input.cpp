@@ -60,7 +60,7 @@ void expect_invalid(const std::function<void(Data&)>& breakage, const std::strin
   breakage(d);
   qp::DenseSolver s(5, 5);
   expect(s, d, qp::Status::kInvalidInput, part);
-  qp::GrfSolver4 f;  // the fixed-size path validates identically
+  qp::FixedSolver12x20 f;  // the fixed-size path validates identically
   expect(f, d, qp::Status::kInvalidInput, part);
 }
 
@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(infinite_bounds_are_absent_not_invalid) {
   d.xlo(0) = -1e30;  // beyond Settings::infinity = 1e20: absent
   qp::DenseSolver s(5, 5);
   BOOST_TEST(s.solve(d.view()).status == qp::Status::kSolved);
-  // Any |bound| ≥ infinity is absent, whatever its sign (issue 2 §3): lo = +inf is no bound, not a contradiction.
+  // Any |bound| ≥ infinity is absent, whatever its sign (SW-QP-001): lo = +inf is no bound, not a contradiction.
   Data e;
   e.lo(1) = kInf;
   e.xhi(0) = -kInf;
@@ -183,7 +183,7 @@ BOOST_AUTO_TEST_CASE(sizes) {
     d.hi.resize(0);
     d.xlo = VectorXd::Constant(13, -1.0);
     d.xhi = VectorXd::Constant(13, 1.0);
-    qp::GrfSolver4 f;
+    qp::FixedSolver12x20 f;
     expect(f, d, qp::Status::kInvalidInput, "n = 13 > max_n = 12");
   }
   expect_invalid([](Data& d) { d.H.conservativeResize(3, 2); }, "H is 3x2 but n = 3");

@@ -1,4 +1,4 @@
-// Degenerate vertices (issue 2, fuzz finding grf_all_fmax_zero_nonfinite_x): problems whose optimum x* is known by
+// Degenerate vertices (SW-QP-100, fuzz finding grf_all_fmax_zero_nonfinite_x): problems whose optimum x* is known by
 // construction and where more constraints are active at x* than the face can carry — rows that are linear
 // combinations of other active rows, duplicated and negated rows, bounds that pin a variable (lo = hi), equality rows
 // repeated by bounds, rows active with a zero multiplier. Every instantiation (dynamic, and <12,20> / <9,15> with
@@ -212,11 +212,11 @@ void check_all_solvers(const Qp& p) {
     qp::Settings st;
     st.use_fast_path = fast;
     if (n == 12 && m == 20) {
-      qp::GrfSolver4 s(12, 20, st);
+      qp::FixedSolver12x20 s(12, 20, st);
       check_certified(s, p, fast ? "<12,20>" : "<12,20> general");
     }
     if (n <= 9 && m <= 15) {
-      qp::GrfSolver3 s(9, 15, st);
+      qp::FixedSolver9x15 s(9, 15, st);
       check_certified(s, p, fast ? "<9,15>" : "<9,15> general");
     }
   }
@@ -254,7 +254,7 @@ RC_BOOST_PROP(iteration_limit_is_never_exceeded, ()) {
   qp::Settings st;
   st.max_iterations = limit;
   qp::DenseSolver dense(12, 20, st);
-  qp::GrfSolver4 fixed(12, 20, st);
+  qp::FixedSolver12x20 fixed(12, 20, st);
   for (const bool warm : {false, true}) {
     const qp::Result& rd = dense.solve(p.view(), warm);
     RC_LOG() << "limit " << limit << " dense: " << rd.message.data() << "\n";
@@ -277,13 +277,13 @@ BOOST_AUTO_TEST_CASE(limit_of_three_with_four_equalities) {
   Qp p = grf_all_feet_unloaded(7);
   qp::Settings st;
   st.max_iterations = 3;
-  qp::GrfSolver4 s(12, 20, st);
+  qp::FixedSolver12x20 s(12, 20, st);
   const qp::Result& r = s.solve(p.view());
   BOOST_TEST(r.iterations == 3);
   BOOST_TEST(static_cast<int>(r.status) == static_cast<int>(qp::Status::kMaxIterations));
   BOOST_TEST(s.x().allFinite());
   // With the automatic limit the same problem is certified at x = 0.
-  qp::GrfSolver4 s2(12, 20);
+  qp::FixedSolver12x20 s2(12, 20);
   const qp::Result& r2 = s2.solve(p.view());
   BOOST_TEST(static_cast<int>(r2.status) == static_cast<int>(qp::Status::kSolved));
   BOOST_TEST(s2.x().lpNorm<Eigen::Infinity>() <= 1e-9);
@@ -299,7 +299,7 @@ BOOST_AUTO_TEST_CASE(fuzz_finding_grf_all_fmax_zero) {
     for (const bool fast : {true, false}) {
       qp::Settings st;
       st.use_fast_path = fast;
-      qp::GrfSolver4 fixed(12, 20, st);
+      qp::FixedSolver12x20 fixed(12, 20, st);
       qp::DenseSolver dense(12, 20, st);
       for (const bool warm : {false, true}) {
         const qp::Result& rf = fixed.solve(p.view(), warm);

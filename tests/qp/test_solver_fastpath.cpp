@@ -176,10 +176,10 @@ RC_BOOST_PROP(fast_path_equals_general_on_random_grf, ()) {
       }
     };
     if (feet == 4) {
-      qp::GrfSolver4 fast, general(12, 20, general_only());
+      qp::FixedSolver12x20 fast, general(12, 20, general_only());
       run(fast, general);
     } else {
-      qp::GrfSolver3 fast, general(9, 15, general_only());
+      qp::FixedSolver9x15 fast, general(9, 15, general_only());
       run(fast, general);
     }
   }
@@ -191,8 +191,8 @@ BOOST_AUTO_TEST_CASE(fast_path_equals_general_on_grf_file) {
   const std::vector<qp::Problem> problems = qp::read_qp_file(STEEPWALK_GRF_FILE);
   BOOST_TEST_REQUIRE(problems.size() == 2500u);
   for (const bool warm : {false, true}) {
-    qp::GrfSolver4 fast4, general4(12, 20, general_only());
-    qp::GrfSolver3 fast3, general3(9, 15, general_only());
+    qp::FixedSolver12x20 fast4, general4(12, 20, general_only());
+    qp::FixedSolver9x15 fast3, general3(9, 15, general_only());
     int fast_count = 0, worst_index = -1, seen4 = 0, seen3 = 0;
     double worst = 0.0, worst_kkt = 0.0;
     for (std::size_t i = 0; i < problems.size(); ++i) {
@@ -228,11 +228,11 @@ BOOST_AUTO_TEST_CASE(fast_path_equals_general_on_grf_file) {
 BOOST_AUTO_TEST_CASE(fast_size_bad_input_reaches_general_path) {
   const Qp base = random_grf(7, 4);
   {
-    qp::GrfSolver4 s;
+    qp::FixedSolver12x20 s;
     BOOST_TEST(s.solve(base.view()).fast_path);
   }
   const auto expect = [&](const Qp& q, qp::Status st, const std::string& words) {
-    qp::GrfSolver4 s;
+    qp::FixedSolver12x20 s;
     const qp::Result& r = s.solve(q.view());
     BOOST_TEST(r.status == st, r.message.data());
     BOOST_TEST(!r.fast_path);
@@ -266,7 +266,7 @@ BOOST_AUTO_TEST_CASE(fast_size_bad_input_reaches_general_path) {
   q = base;
   q.lo(4) = q.hi(4) = 200.0;
   {
-    qp::GrfSolver4 s, g(12, 20, general_only());
+    qp::FixedSolver12x20 s, g(12, 20, general_only());
     const qp::Result r = s.solve(q.view());
     BOOST_TEST(r.status == qp::Status::kSolved, r.message.data());
     BOOST_TEST(r.fast_path);
@@ -287,8 +287,8 @@ BOOST_AUTO_TEST_CASE(fast_path_allocates_nothing) {
   }
   BOOST_TEST_REQUIRE(four.size() == 3u);
   BOOST_TEST_REQUIRE(three.size() == 3u);
-  qp::GrfSolver4 s4;
-  qp::GrfSolver3 s3;
+  qp::FixedSolver12x20 s4;
+  qp::FixedSolver9x15 s3;
   for (const bool warm : {false, true, true}) {
     for (std::size_t i = 0; i < 3; ++i) {
       const qp::ProblemView v4 = four[i]->view(), v3 = three[i]->view();
@@ -318,7 +318,7 @@ BOOST_AUTO_TEST_CASE(more_equalities_than_variables) {
   for (int i = 0; i < 12; ++i) xbar(i) = 10.0 + i;
   q.lo = q.C * xbar;
   q.hi = q.lo;
-  qp::GrfSolver4 s;
+  qp::FixedSolver12x20 s;
   const qp::Result& r = s.solve(q.view());
   BOOST_TEST(r.status == qp::Status::kSolved, r.message.data());
   BOOST_TEST(!r.fast_path);

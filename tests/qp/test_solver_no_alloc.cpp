@@ -142,11 +142,11 @@ BOOST_AUTO_TEST_CASE(dynamic_solver) {
 }
 
 BOOST_AUTO_TEST_CASE(fixed_12_20) {
-  qp::GrfSolver4 s;
+  qp::FixedSolver12x20 s;
   check_no_allocation(s, "Solver<12,20>");
 }
 
 BOOST_AUTO_TEST_CASE(fixed_9_15) {
-  qp::GrfSolver3 s;
+  qp::FixedSolver9x15 s;
   check_no_allocation(s, "Solver<9,15>");
 }

@@ -124,11 +124,11 @@ RC_BOOST_PROP(fixed_size_solvers_agree_with_dynamic, ()) {
   VectorXd x_fixed;
   qp::Status st{};
   if (four) {
-    qp::GrfSolver4 s;
+    qp::FixedSolver12x20 s;
     st = s.solve(p.view()).status;
     x_fixed = s.x();
   } else {
-    qp::GrfSolver3 s;
+    qp::FixedSolver9x15 s;
     st = s.solve(p.view()).status;
     x_fixed = s.x();
   }

@@ -356,27 +356,27 @@ BOOST_AUTO_TEST_CASE(fixed_size_instantiations) {
   Eigen::MatrixXd C = Eigen::MatrixXd::Ones(1, 12);
   Eigen::VectorXd lo = Eigen::VectorXd::Constant(1, 1.0), hi = Eigen::VectorXd::Constant(1, kInf);
   Eigen::VectorXd xlo = Eigen::VectorXd::Constant(12, -kInf), xhi = Eigen::VectorXd::Constant(12, kInf);
-  qp::GrfSolver4 s4;
+  qp::FixedSolver12x20 s4;
   BOOST_TEST(s4.max_n() == 12);
   BOOST_TEST(s4.max_m() == 20);
   s4.solve({H, g, C, lo, hi, xlo, xhi});
   BOOST_TEST(s4.result().status == qp::Status::kSolved);
   // Σx = 1 is active: x = −g + t·1 with 12t = 1 (Σg = 0).
   BOOST_TEST((s4.x() - (-g + Eigen::VectorXd::Constant(12, 1.0 / 12))).lpNorm<Eigen::Infinity>() < 1e-14);
-  qp::GrfSolver3 s3;
+  qp::FixedSolver9x15 s3;
   s3.solve({H.topLeftCorner(9, 9), g.head(9), C.leftCols(9), lo, hi, xlo.head(9), xhi.head(9)});
   BOOST_TEST(s3.result().status == qp::Status::kSolved);
   BOOST_TEST(s3.x().size() == 9);
   // Moving keeps the workspace.
-  qp::GrfSolver3 moved(std::move(s3));
+  qp::FixedSolver9x15 moved(std::move(s3));
   BOOST_TEST(moved.x().size() == 9);
 }
 
 BOOST_AUTO_TEST_CASE(constructor_validation) {
   BOOST_CHECK_THROW(qp::DenseSolver(0, 1), std::invalid_argument);
   BOOST_CHECK_THROW(qp::DenseSolver(2, -1), std::invalid_argument);
-  BOOST_CHECK_THROW(qp::GrfSolver4(13, 20), std::invalid_argument);
-  BOOST_CHECK_THROW(qp::GrfSolver3(9, 16), std::invalid_argument);
+  BOOST_CHECK_THROW(qp::FixedSolver12x20(13, 20), std::invalid_argument);
+  BOOST_CHECK_THROW(qp::FixedSolver9x15(9, 16), std::invalid_argument);
   qp::Settings bad;
   bad.kkt_tolerance = -1.0;
   try {
@@ -386,7 +386,7 @@ BOOST_AUTO_TEST_CASE(constructor_validation) {
     BOOST_TEST(std::string(e.what()).find("kkt_tolerance") != std::string::npos, e.what());
   }
   try {
-    qp::GrfSolver4 s(13, 20);
+    qp::FixedSolver12x20 s(13, 20);
   } catch (const std::invalid_argument& e) {
     BOOST_TEST(std::string(e.what()).find("max_n = 13") != std::string::npos, e.what());
   }

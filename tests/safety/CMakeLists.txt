@@ -1,4 +1,4 @@
-# Tests for steepwalk::safety (helper "safety"); each ctest lists the requirement IDs of spec/drafts/safety.yaml it
+# Tests for steepwalk::safety (helper "safety"); each ctest lists the requirement IDs of spec/requirements.yaml it
 # is evidence for. All of them run in the sanitizer build too.
 steepwalk_add_test(safety_monitor
   SOURCES safety_monitor_test.cpp

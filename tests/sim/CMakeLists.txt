@@ -1,4 +1,4 @@
-# tests for steepwalk::sim (helper "sim"); each ctest lists the requirement IDs (spec/drafts/sim.yaml) it is evidence
+# tests for steepwalk::sim (helper "sim"); each ctest lists the requirement IDs (spec/requirements.yaml) it is evidence
 # for.
 steepwalk_add_test(sim_dynamics_unit
   SOURCES sim_dynamics_unit.cpp

@@ -9,8 +9,14 @@ if(STEEPWALK_BUILD_VERIFICATION)
   steepwalk_test_properties(spec_traceability REQS SW-SPEC-001 LABELS spec)
 endif()
 
-# The module graph of docs/architecture.md: dependencies point one way; the core never links CGAL, FCL, MuJoCo or
-# the simulator.
+# The module graph of docs/architecture.md, on the link lines CMake configured and on every #include line of the
+# modules' files: dependencies point one way; the core never links or includes CGAL, FCL, MuJoCo or the simulator;
+# only the ABI, the simulator and the harness include the C ABI's header; the model has no mutable member.
 add_test(NAME build_module_graph
-         COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_module_graph.py ${PROJECT_BINARY_DIR}/module_graph.txt)
-steepwalk_test_properties(build_module_graph REQS SW-BUILD-003 LABELS spec)
+         COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_module_graph.py ${PROJECT_BINARY_DIR}/module_graph.txt
+                 --source-dir ${PROJECT_SOURCE_DIR})
+steepwalk_test_properties(build_module_graph REQS SW-BUILD-003 SW-BUILD-004 SW-ABI-030 SW-MODEL-020 LABELS spec)
+# The include checker finds each kind of violation it claims to (an invented tree with four).
+add_test(NAME build_module_graph_selftest
+         COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_module_graph.py --self-test)
+steepwalk_test_properties(build_module_graph_selftest REQS SW-BUILD-004 LABELS spec)

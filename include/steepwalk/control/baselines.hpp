@@ -1,4 +1,4 @@
-// steepwalk::control — the paper's three baseline controllers (Sec. 4.2.4), for the comparisons of issue 5 §3.
+// steepwalk::control — the paper's three baseline controllers (Sec. 4.2.4), for the comparisons of the acceptance walks (SW-HARN-014).
 //
 // The baselines reuse the whole-body controller's references (the closed-form stance references of Sec. 3.1 and
 // the gait's swing references, ControlOutput::q_ref/qd_ref) and replace only the torque law:

@@ -33,7 +33,7 @@ struct CentroidalReference {
   Vec3 omega_dot_W = Vec3::Zero();  ///< ω̇^d_b, rad/s², in W (feed-forward)
 };
 
-/// Desired wrench of eq. 5 with the PD laws of eq. 3–4 multiplied through by m and I_G (issue 3 §1):
+/// Desired wrench of eq. 5 with the PD laws of eq. 3–4 multiplied through by m and I_G (SW-CTRL-003):
 ///     b = [K_pcom e_x + K_dcom ė_x + m(ẍ^d − g_W) ;  K_pbase e_R + K_dbase e_ω + I_G ω̇^d]   (6: N; N m about the CoM)
 /// with e_x = x^d − x, ė_x = ẋ^d − ẋ, e_R = rotation_vector(R_d R_bᵀ), e_ω = ω^d − ω, all in W, and gains
 /// expressed in W axes (they are diagonal; the defaults are invariant under rotations about z).

@@ -65,7 +65,7 @@ inline constexpr std::array<base::Named<SwingGains>, 2> kSwingGainsNames{{
 }};
 
 /// All parameters of the controller. Units: SI; gains per Table 1 (they carry force and moment units because the
-/// PD laws of eq. 3–4 are applied multiplied through by m and I_G, issue 3 §1).
+/// PD laws of eq. 3–4 are applied multiplied through by m and I_G, SW-CTRL-003).
 struct ControllerConfig {
   // ---- centroidal PD, eq. 3–4 (Table 1) ----
   Vec3 kp_com{1e3, 1e3, 500.0};       ///< K_pcom, N/m (> 0)

@@ -41,6 +41,11 @@ inline constexpr int kTorqueRowsPerContact = 3;
 inline constexpr int kMaxVariables = 3 * kMaxContacts;                                     // 12
 inline constexpr int kMaxRows = (kRowsPerContact + kTorqueRowsPerContact) * kMaxContacts;  // 32
 
+/// The fixed-size solvers of the GRF problems without torque rows (paper eq. 7–8): 4 feet in stance, 12 forces and
+/// 20 rows; 3 feet, 9 forces and 15 rows.
+using GrfSolver4 = qp::Solver<3 * 4, kRowsPerContact * 4>;
+using GrfSolver3 = qp::Solver<3 * 3, kRowsPerContact * 3>;
+
 /// One stance contact of a scene. All vectors in W.
 struct GrfContact {
   Vec3 p_com_W = Vec3::Zero();            ///< contact point (sphere centre − r·n) minus the CoM, m
@@ -174,8 +179,8 @@ class GrfOptimizer {
   void set_layout(int c) noexcept;
 
   GrfSettings settings_;
-  std::unique_ptr<qp::GrfSolver4> solver4_;
-  std::unique_ptr<qp::GrfSolver3> solver3_;
+  std::unique_ptr<GrfSolver4> solver4_;
+  std::unique_ptr<GrfSolver3> solver3_;
   std::unique_ptr<qp::DenseSolver> dense_;  // c ∈ {1, 2} and the torque-row stage
   int n_ = 0;
   int m_ = 0;       // 5c

@@ -13,7 +13,7 @@
 //      the leg's joint-space inertia plus the leg's inverse dynamics M q̈_ref + g as feed-forward);
 //   5. output protection: slew limit against the previous command, then the clamp to τ_max(q).
 //
-// Fallback (issue 3 §1): when the QP ends in anything but qp::Status::kSolved, the tick applies the last certified
+// Fallback (SW-CTRL-016): when the QP ends in anything but qp::Status::kSolved, the tick applies the last certified
 // forces of the legs still in stance, each re-projected onto its current cone and bounds
 // (project_to_contact_set); a leg with no certified force yet starts from an equal share of b's force. The tick
 // then reports TickStatus::kDegraded and kFaultQpFallback, counts it, and after max_fallback_ticks consecutive

@@ -1,4 +1,4 @@
-// steepwalk::gait — motion generation of the static walk (paper Sec. 3, Fig. 4, eq. 12; Table 1; issue 5 §1).
+// steepwalk::gait — motion generation of the static walk (paper Sec. 3, Fig. 4, eq. 12; Table 1; SW-GAIT-*).
 //
 // StaticWalk is the state machine of Fig. 4 — move-CoM → unload → swing → load, legs in GaitConfig's
 // gait_sequence (RH, RF, LH, LF) — that fills the motion and contact fields of a control::ControlInput on every

@@ -113,8 +113,10 @@ class Solver {
 };
 
 using DenseSolver = Solver<>;
-using GrfSolver4 = Solver<12, 20>;  ///< 4 feet in stance: 12 forces, 20 rows (paper eq. 7-8)
-using GrfSolver3 = Solver<9, 15>;   ///< 3 feet in stance
+/// The fixed sizes this library instantiates (with a fixed-size fast path each): n = 3k variables with m = 5k rows,
+/// for k = 4 and 3 (e.g. k three-dimensional unknowns with five rows each).
+using FixedSolver12x20 = Solver<12, 20>;
+using FixedSolver9x15 = Solver<9, 15>;
 
 extern template class Solver<Eigen::Dynamic, Eigen::Dynamic>;
 extern template class Solver<12, 20>;

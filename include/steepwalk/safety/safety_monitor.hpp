@@ -1,4 +1,4 @@
-// steepwalk::safety — the per-tick safety monitor of issue 3 §3: checks one tick's evidence (raw sensors, the
+// steepwalk::safety — the per-tick safety monitor (SW-SAFE-*): checks one tick's evidence (raw sensors, the
 // controller's and estimator's flags, the gait's expectations) and decides the severity level of the tick.
 //
 // The monitor owns the fault conditions, their timers and their ways back; it reads no clock (time is the injected

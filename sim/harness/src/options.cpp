@@ -12,7 +12,7 @@ namespace steepwalk::harness {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-// Paper Table 1 / issue 5 §1: one gait cycle is 4 legs × (t_mcom 4 + unload 2.5 + swing 2 + load 2.5) s = 44 s, in
+// Paper Table 1 (SW-GAIT-001): one gait cycle is 4 legs × (t_mcom 4 + unload 2.5 + swing 2 + load 2.5) s = 44 s, in
 // which the body advances about 2·stepLoff = 0.22 m.
 constexpr double kCycleTime_s = 44.0;
 constexpr double kCycleAdvance_m = 0.22;

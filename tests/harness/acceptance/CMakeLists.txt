@@ -1,4 +1,4 @@
-# The acceptance tests of issue 5 §3 (label `acceptance`, Release only: tests/harness/CMakeLists.txt), each judged
+# The acceptance walks (SW-HARN-014; label `acceptance`, Release only: tests/harness/CMakeLists.txt), each judged
 # from the simulator's ground truth through the C ABI (harness::run_walk). One scenario per ctest, chosen by the
 # environment, so that `ctest -j2` runs the walks in parallel.
 #
@@ -48,7 +48,7 @@ steepwalk_test_properties(harness_accept_groove50-substeps REQS SW-HARN-001 SW-S
 add_test(NAME harness_accept_slope50 COMMAND harness_acceptance_build_only WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 steepwalk_test_properties(harness_accept_slope50 REQS SW-HARN-001 SW-HARN-101 LABELS acceptance
                           ENV "STEEPWALK_ACCEPT=slope50" TIMEOUT 900)
-# Slope-estimate error (issue 5 §3): normals turned 18° towards the vertical (the controller believes 32° walls),
+# Slope-estimate error (SW-HARN-120): normals turned 18° towards the vertical (the controller believes 32° walls),
 # the default controller (walk_tangent_weight 0.005 keeps the forces off the circumscribed pyramid's corners,
 # SW-CTRL-121).
 add_test(NAME harness_accept_normal-error-18 COMMAND harness_acceptance_build_only

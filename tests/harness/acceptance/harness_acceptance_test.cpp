@@ -1,4 +1,4 @@
-// The acceptance tests of issue 5 §3, every one judged from the simulator's ground truth by harness::Judge through
+// The acceptance walks (SW-HARN-014), every one judged from the simulator's ground truth by harness::Judge through
 // harness::run_walk (the controller only through its C ABI). acceptance/CMakeLists.txt registers the scenarios that
 // pass and lists the others with their numbers.
 //
@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(groove_50_seeded_truth_perturbations) {
   expect_pass(run(o, "groove50-seed" + std::to_string(seed)));
 }
 
-// The simulator's step (issue 4: 1 substep of 1 ms by default, 2 for margin; docs/performance.md): the 50° groove
+// The simulator's step (SW-SIM-012: 1 substep of 1 ms by default, 2 for margin; docs/performance.md): the 50° groove
 // walk passes at both and ends in the same place, so no verdict depends on the integration step.
 BOOST_AUTO_TEST_CASE(groove_50_at_1_and_2_substeps) {
   if (scenario() != "groove50-substeps") return;

@@ -8,7 +8,7 @@
 // The simulator never sees controller internals: torques in, sensors out.
 //
 // Sensors (sw_sensors, C ABI): time, q, q̇, applied joint torques, base orientation, gyro (ω_B) and accelerometer
-// (specific force of the base origin in B: a − g), with optional Gaussian noise (defaults of issue 4), constant
+// (specific force of the base origin in B: a − g), with optional Gaussian noise (SensorNoise defaults, SW-SIM-044), constant
 // bias, quantisation and a delay in whole ticks, all from one seeded generator: a run is deterministic given the
 // seed. Ground truth: the State, body poses, contact states and forces, and per-foot slip (the largest tangential
 // displacement of the foot's contact point on the terrain since it touched down).
@@ -34,7 +34,7 @@ inline constexpr int kMaxSensorDelayTicks = 16;
 
 struct SensorNoise {
   bool enabled = false;            ///< noise off by default; bias and quantisation apply regardless
-  double q_rad = 1e-4;             ///< standard deviations (issue 4 defaults)
+  double q_rad = 1e-4;             ///< standard deviations (SW-SIM-044 defaults)
   double qd_rad_s = 1e-2;
   double tau_Nm = 0.5;
   double gyro_rad_s = 1e-3;

@@ -1,4 +1,4 @@
-// steepwalk::sim stiff-PD stand — the simulator's self-test driver (issue 4 "The robot held by a stiff joint PD"
+// steepwalk::sim stiff-PD stand — the simulator's self-test driver (SW-SIM-040 … 042, "the robot held by a stiff joint PD"
 // and `steepwalk sim --pd-stand T`): HyQ starts in the stand pose of the chosen terrain and is held by a joint PD
 // on the sensor readings, τ = τ_ff + K_p (q_ref − q) − K_d q̇, with q_ref the initial joint angles and τ_ff the
 // static torques of the intended foot forces (g_leg − Jᵀ f; flat and slope: the weight shared equally and

@@ -1,4 +1,4 @@
-// steepwalk::harness judge — decides from the simulator's ground truth alone whether a walk passed (issue 5 §3
+// steepwalk::harness judge — decides from the simulator's ground truth alone whether a walk passed (SW-HARN-002 … 006,
 // "Passes means"): true forward travel ≥ distance − 0.05 m; no fall (|roll|, |pitch| < 20°, base never more than
 // 0.15 m below its start height); each foot's slip during each stance ≤ 2 cm; no shin, thigh or trunk contact with
 // the terrain; no SW_SAFE_STOP, ≥ 99.9 % of ticks SW_OK, every QP solve certified.
@@ -34,7 +34,7 @@ inline constexpr int kNumLegs = 4;
 inline constexpr int kNumJoints = 12;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// Thresholds of issue 5 §3 and the physical constants the margins need.
+/// Thresholds of the acceptance criteria (SW-HARN-002 … 006) and the physical constants the margins need.
 struct JudgeCriteria {
   double distance_m = 2.5;              ///< commanded forward travel (0 for a stand)
   double distance_tolerance_m = 0.05;   ///< pass: travel ≥ distance − this

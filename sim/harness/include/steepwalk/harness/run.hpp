@@ -1,4 +1,4 @@
-// steepwalk::harness run — the closed loop in which every walk is judged (issue 5 §2–§3): the simulator
+// steepwalk::harness run — the closed loop in which every walk is judged (SW-HARN-001): the simulator
 // (steepwalk::sim) and the controller, driven only through its C ABI (steepwalk.h), exactly as another simulator
 // would drive it. No other part of the controller is linked (tests/spec/check_module_graph.py).
 //
@@ -67,7 +67,7 @@ struct RunOptions {
   /// HyQ's lone hind HAA saturates at 150 N m at 50°, docs/groove.md); false = the paper's cost only (W_τ).
   /// Unset: the preset's.
   std::optional<bool> torque_rows;
-  bool sensor_noise = true;         ///< issue 4's default noise levels
+  bool sensor_noise = true;         ///< the simulator's default noise levels (SW-SIM-044)
   std::uint64_t seed = 1;
   double distance_m = 2.5;          ///< sw_walk(distance); 0: stand only
   double max_time_s = 0.0;          ///< sim-time limit; 0: automatic (60 s + 1.5 × the nominal walk time)

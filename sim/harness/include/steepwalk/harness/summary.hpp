@@ -1,4 +1,4 @@
-// steepwalk::harness outputs — summary.json and the controller CSV log of a run (issue 5 §2). Both are plain text
+// steepwalk::harness outputs — summary.json and the controller CSV log of a run (SW-HARN-008). Both are plain text
 // that python's json/csv modules, pandas or gnuplot read without help; scripts/report/make_report.py turns them
 // (with the simulator's own CSV log, sim::Simulator::open_log) into report.html. docs/groove.md lists every key
 // and column.
