@@ -25,7 +25,8 @@ const std::string_view kGrooveUsage =
     "usage: steepwalk groove [options]\n"
     "\n"
     "Walks HyQ in the simulator with the steepwalk controller, driven only through its C ABI, and judges the run\n"
-    "from the simulator's ground truth (SW-HARN-002 … 006: travel >= distance - 0.05 m, no fall, slip <= 2 cm per stance, no\n"
+    "from the simulator's ground truth (SW-HARN-002 … 006: travel >= distance - 0.05 m, no fall, slip <= 2 cm per "
+    "stance, no\n"
     "shin/thigh/trunk contact, no safe stop, >= 99.9 % of ticks SW_OK, every QP certified). Writes DIR/sim.csv and\n"
     "DIR/controller.csv (100 Hz), DIR/summary.json and DIR/report.html (docs/groove.md).\n"
     "\n"
@@ -138,13 +139,20 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-}  // namespace
-
-int run_groove_command(Args args) {
-  harness::RunOptions o;
-  o.output_dir = "out/groove-50";
+// The command line of `steepwalk groove` (kGrooveUsage); range checks of run_walk as usage errors (exit 2) before
+// anything runs.
+struct GrooveCommand {
+  harness::RunOptions run;
   bool report = true;
   bool quiet = false;
+};
+
+GrooveCommand parse_groove_command(const Args& args) {
+  GrooveCommand cmd;
+  harness::RunOptions& o = cmd.run;
+  o.output_dir = "out/groove-50";
+  bool& report = cmd.report;
+  bool& quiet = cmd.quiet;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string_view a = args[i];
     const auto value = [&]() -> std::string_view {
@@ -243,7 +251,6 @@ int run_groove_command(Args args) {
       throw UsageError("unknown option '" + std::string(a) + "'");
     }
   }
-  // Range checks of run_walk, reported as usage errors (exit 2) before anything runs.
   try {
     (void)harness::abi_variant_name(o.variant);
     if (o.distance_m < 0.0 || o.distance_m > 4.5) throw std::invalid_argument("--distance must be in [0, 4.5] m");
@@ -254,44 +261,56 @@ int run_groove_command(Args args) {
     throw UsageError(e.what());
   }
 
-  ProgressPrinter printer(!quiet);
-  const harness::RunResult r = harness::run_walk(o, [&printer](const harness::Progress& p) { printer(p); });
-  printer.done();
+  return cmd;
+}
 
+// The verdict, the headline numbers and each criterion on stdout.
+void print_result(const harness::RunOptions& o, const harness::RunResult& r) {
   const harness::JudgeReport& g = r.judge;
-  if (!quiet) {
-    std::printf(
-        "groove: %s (%s)  distance %.3f m (estimated %.3f m, target %.2f m)  sim %.1f s  wall %.1f s  "
-        "%.1fx real time\n",
-        r.pass ? "PASS" : "FAIL", r.end_reason.c_str(), g.distance_m, r.distance_est_m, o.distance_m, r.sim_s, r.wall_s,
-        r.realtime_factor);
-    std::printf(
-        "groove: max stance slip %.4f m  fell %s  min cone margin %.1f N (desired %.1f N)  feedback ratio "
-        "%.3f\n",
-        g.max_stance_slip_m, g.fell ? "yes" : "no", g.min_cone_margin_N, g.min_cone_margin_des_N, g.feedback_ratio);
-    for (const harness::Criterion& c : g.criteria)
-      std::printf("  %-16s %-4s %.6g %s %.6g  %s\n", c.name.c_str(), c.pass ? "ok" : "FAIL", c.value,
-                  c.relation.c_str(), c.threshold, c.detail.c_str());
-    if (!r.controller_error.empty()) std::printf("groove: controller: %s\n", r.controller_error.c_str());
-    if (r.walk_status != SW_OK)
-      std::printf("groove: sw_walk was not accepted (status %d): the robot stood for the whole run\n", r.walk_status);
+  std::printf(
+      "groove: %s (%s)  distance %.3f m (estimated %.3f m, target %.2f m)  sim %.1f s  wall %.1f s  "
+      "%.1fx real time\n",
+      r.pass ? "PASS" : "FAIL", r.end_reason.c_str(), g.distance_m, r.distance_est_m, o.distance_m, r.sim_s, r.wall_s,
+      r.realtime_factor);
+  std::printf(
+      "groove: max stance slip %.4f m  fell %s  min cone margin %.1f N (desired %.1f N)  feedback ratio "
+      "%.3f\n",
+      g.max_stance_slip_m, g.fell ? "yes" : "no", g.min_cone_margin_N, g.min_cone_margin_des_N, g.feedback_ratio);
+  for (const harness::Criterion& c : g.criteria)
+    std::printf("  %-16s %-4s %.6g %s %.6g  %s\n", c.name.c_str(), c.pass ? "ok" : "FAIL", c.value, c.relation.c_str(),
+                c.threshold, c.detail.c_str());
+  if (!r.controller_error.empty()) std::printf("groove: controller: %s\n", r.controller_error.c_str());
+  if (r.walk_status != SW_OK)
+    std::printf("groove: sw_walk was not accepted (status %d): the robot stood for the whole run\n", r.walk_status);
+}
+
+// scripts/report/make_report.py over the run's directory (STEEPWALK_REPORT_SCRIPT overrides the script).
+bool make_report(const harness::RunOptions& o, bool quiet) {
+  const char* override_script = std::getenv("STEEPWALK_REPORT_SCRIPT");
+  const std::string script = override_script != nullptr && *override_script != '\0'
+                                 ? std::string(override_script)
+                                 : std::string(STEEPWALK_SOURCE_DIR) + "/scripts/report/make_report.py";
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd =
+      python + " " + shell_quote(script) + " " + shell_quote(o.output_dir) + (quiet ? " --quiet" : "");
+  if (std::system(cmd.c_str()) != 0) {
+    std::fprintf(stderr, "steepwalk groove: the report script failed (%s)\n", cmd.c_str());
+    return false;
   }
-  if (report) {
-    const char* override_script = std::getenv("STEEPWALK_REPORT_SCRIPT");
-    const std::string script = override_script != nullptr && *override_script != '\0'
-                                   ? std::string(override_script)
-                                   : std::string(STEEPWALK_SOURCE_DIR) + "/scripts/report/make_report.py";
-    const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-    const std::string cmd =
-        python + " " + shell_quote(script) + " " + shell_quote(o.output_dir) + (quiet ? " --quiet" : "");
-    const int rc = std::system(cmd.c_str());
-    if (rc != 0) {
-      std::fprintf(stderr, "steepwalk groove: the report script failed (%s)\n", cmd.c_str());
-      return kExitFailure;
-    }
-    if (!quiet) std::printf("groove: report %s/report.html\n", o.output_dir.c_str());
-  }
-  if (!quiet) std::printf("groove: summary %s\n", r.summary_path.c_str());
+  if (!quiet) std::printf("groove: report %s/report.html\n", o.output_dir.c_str());
+  return true;
+}
+
+}  // namespace
+
+int run_groove_command(Args args) {
+  const GrooveCommand cmd = parse_groove_command(args);
+  ProgressPrinter printer(!cmd.quiet);
+  const harness::RunResult r = harness::run_walk(cmd.run, [&printer](const harness::Progress& p) { printer(p); });
+  printer.done();
+  if (!cmd.quiet) print_result(cmd.run, r);
+  if (cmd.report && !make_report(cmd.run, cmd.quiet)) return kExitFailure;
+  if (!cmd.quiet) std::printf("groove: summary %s\n", r.summary_path.c_str());
   return r.pass ? kExitOk : kExitFailure;
 }
 

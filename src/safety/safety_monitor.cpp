@@ -107,8 +107,25 @@ void SafetyMonitor::latch(std::uint32_t cause) noexcept {
 
 SafetyDecision SafetyMonitor::check(const SafetyInput& in) noexcept {
   ++counters_.ticks;
+  double dt = 0.0;
+  const std::uint32_t frame_faults = check_frame(in, dt);  // 1. the frame: non-finite, out of range, time
+  const bool usable = frame_faults == 0;
+  update_sensor_condition(usable, frame_faults);  // 2. damping at once, latched after too many
+  check_latching(in, usable);                     // 3. estop, attitude
+  if (usable) {                                   // 4. the conditions that need the sensors and dt
+    check_joint_limits(in);
+    check_saturation(in, dt);
+    check_slip_and_contact(in, dt);
+  }
+  // Controller bits raise on any frame (they are the controller's own verdict); their way back needs usable ticks.
+  const std::uint32_t controller_now = in.controller_faults & kDegradingControllerFaults;
+  if (controller_now != 0 || usable) update(controller_, controller_now != 0, controller_now == 0);
+  controller_bits_ = controller_.active ? controller_bits_ | controller_now : 0;
+  if (in.no_ground) no_ground_ = true;
+  return decide(in, usable);  // 5. the decision
+}
 
-  // ---- 1. the frame: non-finite, out of range, time ----
+std::uint32_t SafetyMonitor::check_frame(const SafetyInput& in, double& dt) noexcept {
   std::uint32_t frame_faults = 0;
   const bool time_finite = std::isfinite(in.time_s);
   if (!time_finite || !all_finite(in.q, kNumJoints) || !all_finite(in.qd, kNumJoints) ||
@@ -136,7 +153,7 @@ SafetyDecision SafetyMonitor::check(const SafetyInput& in) noexcept {
   }
   if (range) frame_faults |= SW_FAULT_SENSOR_RANGE;
 
-  double dt = 0.0;
+  dt = 0.0;
   if (time_finite) {
     if (have_time_) {
       dt = in.time_s - last_time_s_;
@@ -147,14 +164,15 @@ SafetyDecision SafetyMonitor::check(const SafetyInput& in) noexcept {
     have_time_ = true;
     last_time_s_ = in.time_s;
   }
-  const bool usable = frame_faults == 0;
-  last_frame_usable_ = usable;
-  if (!usable) {
+  last_frame_usable_ = frame_faults == 0;
+  if (!last_frame_usable_) {
     dt = 0.0;
     ++counters_.unusable_frames;
   }
+  return frame_faults;
+}
 
-  // ---- 2. the sensor condition: damping at once, latched when an episode has too many bad frames ----
+void SafetyMonitor::update_sensor_condition(bool usable, std::uint32_t frame_faults) noexcept {
   if (!usable) {
     if (!sensor_active_) {
       sensor_active_ = true;
@@ -178,77 +196,73 @@ SafetyDecision SafetyMonitor::check(const SafetyInput& in) noexcept {
     }
   }
   if (sensor_latched_) latch_causes_ |= sensor_bits_;
+}
 
-  // ---- 3. latching conditions ----
+void SafetyMonitor::check_latching(const SafetyInput& in, bool usable) noexcept {
   if (in.estop) latch(SW_FAULT_ESTOP);
-  if (usable) {
-    // ZYX roll and pitch (R = Rz(yaw) Ry(pitch) Rx(roll), as model::rotation_from_rpy); independent of yaw.
-    const double* qw = in.quat_wxyz;
-    const double n = std::sqrt(qw[0] * qw[0] + qw[1] * qw[1] + qw[2] * qw[2] + qw[3] * qw[3]);
-    const double w = qw[0] / n, x = qw[1] / n, y = qw[2] / n, z = qw[3] / n;
-    const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-    const double pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-    attitude_beyond_ = std::abs(roll) > config_.max_roll_pitch_rad || std::abs(pitch) > config_.max_roll_pitch_rad;
-    if (attitude_beyond_) latch(SW_FAULT_ATTITUDE);
-  }
+  if (!usable) return;
+  // ZYX roll and pitch (R = Rz(yaw) Ry(pitch) Rx(roll), as model::rotation_from_rpy); independent of yaw.
+  const double* qw = in.quat_wxyz;
+  const double n = std::sqrt(qw[0] * qw[0] + qw[1] * qw[1] + qw[2] * qw[2] + qw[3] * qw[3]);
+  const double w = qw[0] / n, x = qw[1] / n, y = qw[2] / n, z = qw[3] / n;
+  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
+  const double pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
+  attitude_beyond_ = std::abs(roll) > config_.max_roll_pitch_rad || std::abs(pitch) > config_.max_roll_pitch_rad;
+  if (attitude_beyond_) latch(SW_FAULT_ATTITUDE);
+}
 
-  // ---- 4. recoverable conditions (sensor-based ones on usable frames only) ----
-  if (usable) {
-    double excursion = 0.0;  // largest distance beyond a limit, rad
-    for (std::size_t i = 0; i < static_cast<std::size_t>(kNumJoints); ++i) {
-      excursion = std::max({excursion, q_lower_[i] - in.q[i], in.q[i] - q_upper_[i]});
-    }
-    const double m = config_.joint_limit_margin_rad;
-    const Level now = excursion > 2.0 * m ? Level::kDamping : (excursion > m ? Level::kDegraded : Level::kContinue);
-    if (static_cast<int>(now) > static_cast<int>(joint_level_)) {
-      joint_level_ = now;
+void SafetyMonitor::check_joint_limits(const SafetyInput& in) noexcept {
+  double excursion = 0.0;  // largest distance beyond a limit, rad
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kNumJoints); ++i)
+    excursion = std::max({excursion, q_lower_[i] - in.q[i], in.q[i] - q_upper_[i]});
+  const double m = config_.joint_limit_margin_rad;
+  const Level now = excursion > 2.0 * m ? Level::kDamping : (excursion > m ? Level::kDegraded : Level::kContinue);
+  if (static_cast<int>(now) > static_cast<int>(joint_level_)) {
+    joint_level_ = now;
+    joint_clear_run_ = 0;
+  } else if (joint_level_ != Level::kContinue) {
+    // Way back: within the limits themselves (not the margin), so a joint resting at limit + margin cannot toggle
+    // the fault.
+    joint_clear_run_ = excursion <= 0.0 ? joint_clear_run_ + 1 : 0;
+    if (joint_clear_run_ >= config_.recover_ticks) {
+      joint_level_ = Level::kContinue;
       joint_clear_run_ = 0;
-    } else if (joint_level_ != Level::kContinue) {
-      // Way back: within the limits themselves (not the margin), so a joint resting at limit + margin cannot
-      // toggle the fault.
-      joint_clear_run_ = excursion <= 0.0 ? joint_clear_run_ + 1 : 0;
-      if (joint_clear_run_ >= config_.recover_ticks) {
-        joint_level_ = Level::kContinue;
-        joint_clear_run_ = 0;
-      }
     }
-
-    bool any_saturated = false, saturation_sustained = false;
-    for (std::size_t i = 0; i < static_cast<std::size_t>(kNumJoints); ++i) {
-      saturated_time_s_[i] = in.saturated[i] ? saturated_time_s_[i] + dt : 0.0;
-      any_saturated = any_saturated || in.saturated[i];
-      saturation_sustained = saturation_sustained ||
-                             (in.saturated[i] && saturated_time_s_[i] >= config_.saturation_time_s - kTimeEpsilon_s);
-    }
-    update(saturation_, saturation_sustained, !any_saturated);
-
-    bool any_slipping = false, slip_sustained = false, any_lost = false, loss_sustained = false;
-    for (std::size_t l = 0; l < static_cast<std::size_t>(kNumLegs); ++l) {
-      // NaN speed counts as slipping: an estimator that cannot say is no evidence of grip.
-      const bool slipping =
-          in.expected_stance[l] && in.contact_est[l] && !(in.foot_slip_speed[l] <= config_.slip_speed_m_s);
-      slip_time_s_[l] = slipping ? slip_time_s_[l] + dt : 0.0;
-      any_slipping = any_slipping || slipping;
-      slip_sustained = slip_sustained || (slipping && slip_time_s_[l] >= config_.slip_time_s - kTimeEpsilon_s);
-
-      const bool lost = in.expected_stance[l] && !in.contact_est[l];
-      contact_lost_time_s_[l] = lost ? contact_lost_time_s_[l] + dt : 0.0;
-      any_lost = any_lost || lost;
-      loss_sustained =
-          loss_sustained || (lost && contact_lost_time_s_[l] >= config_.contact_loss_time_s - kTimeEpsilon_s);
-    }
-    update(slip_, slip_sustained, !any_slipping);
-    update(contact_, loss_sustained, !any_lost);
   }
+}
 
-  // Controller bits raise on any frame (they are the controller's own verdict); their way back needs usable ticks.
-  const std::uint32_t controller_now = in.controller_faults & kDegradingControllerFaults;
-  if (controller_now != 0 || usable) update(controller_, controller_now != 0, controller_now == 0);
-  controller_bits_ = controller_.active ? controller_bits_ | controller_now : 0;
+void SafetyMonitor::check_saturation(const SafetyInput& in, double dt) noexcept {
+  bool any_saturated = false, saturation_sustained = false;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(kNumJoints); ++i) {
+    saturated_time_s_[i] = in.saturated[i] ? saturated_time_s_[i] + dt : 0.0;
+    any_saturated = any_saturated || in.saturated[i];
+    saturation_sustained =
+        saturation_sustained || (in.saturated[i] && saturated_time_s_[i] >= config_.saturation_time_s - kTimeEpsilon_s);
+  }
+  update(saturation_, saturation_sustained, !any_saturated);
+}
 
-  if (in.no_ground) no_ground_ = true;
+void SafetyMonitor::check_slip_and_contact(const SafetyInput& in, double dt) noexcept {
+  bool any_slipping = false, slip_sustained = false, any_lost = false, loss_sustained = false;
+  for (std::size_t l = 0; l < static_cast<std::size_t>(kNumLegs); ++l) {
+    // NaN speed counts as slipping: an estimator that cannot say is no evidence of grip.
+    const bool slipping =
+        in.expected_stance[l] && in.contact_est[l] && !(in.foot_slip_speed[l] <= config_.slip_speed_m_s);
+    slip_time_s_[l] = slipping ? slip_time_s_[l] + dt : 0.0;
+    any_slipping = any_slipping || slipping;
+    slip_sustained = slip_sustained || (slipping && slip_time_s_[l] >= config_.slip_time_s - kTimeEpsilon_s);
 
-  // ---- 5. the decision ----
+    const bool lost = in.expected_stance[l] && !in.contact_est[l];
+    contact_lost_time_s_[l] = lost ? contact_lost_time_s_[l] + dt : 0.0;
+    any_lost = any_lost || lost;
+    loss_sustained =
+        loss_sustained || (lost && contact_lost_time_s_[l] >= config_.contact_loss_time_s - kTimeEpsilon_s);
+  }
+  update(slip_, slip_sustained, !any_slipping);
+  update(contact_, loss_sustained, !any_lost);
+}
+
+SafetyDecision SafetyMonitor::decide(const SafetyInput& in, bool usable) noexcept {
   SafetyDecision d = compose();
   d.faults |= in.controller_faults & kInformationalControllerFaults;
   d.sensors_usable = usable;

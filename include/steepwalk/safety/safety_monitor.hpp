@@ -41,8 +41,8 @@
 // condition is never cleared by evidence from a tick that could not see the robot.
 #pragma once
 
-#include <steepwalk/base/fields.hpp>
 #include <steepwalk/faults.h>
+#include <steepwalk/base/fields.hpp>
 #include <steepwalk/model/hyq_model.hpp>
 
 #include <array>
@@ -102,7 +102,7 @@ struct SafetyConfig {
 
 /// The keys of a SafetyConfig (base/fields.hpp), in the order of docs/safety.md.
 template <class Self, class V>
-  requires base::SectionOf<Self, SafetyConfig>
+requires base::SectionOf<Self, SafetyConfig>
 void visit_fields(Self& c, V&& v) {
   v("max_roll_pitch_rad", c.max_roll_pitch_rad);
   v("joint_limit_margin_rad", c.joint_limit_margin_rad);
@@ -190,6 +190,16 @@ class SafetyMonitor {
     int clear_run = 0;
   };
   void update(Recoverable& r, bool raise, bool clear_evidence) const noexcept;
+  // The steps of check(), in its order: the frame's faults (and dt, 0 on an unusable frame); the sensor condition;
+  // the latching conditions; the joint limits, the sustained saturation, the slip and the contact loss (usable frames
+  // only); the decision and its counters.
+  std::uint32_t check_frame(const SafetyInput& in, double& dt) noexcept;
+  void update_sensor_condition(bool usable, std::uint32_t frame_faults) noexcept;
+  void check_latching(const SafetyInput& in, bool usable) noexcept;
+  void check_joint_limits(const SafetyInput& in) noexcept;
+  void check_saturation(const SafetyInput& in, double dt) noexcept;
+  void check_slip_and_contact(const SafetyInput& in, double dt) noexcept;
+  SafetyDecision decide(const SafetyInput& in, bool usable) noexcept;
   void latch(std::uint32_t cause) noexcept;
   [[nodiscard]] SafetyDecision compose() const noexcept;
   void set_level(Level level) noexcept;

@@ -7,6 +7,7 @@
 
 #include <steepwalk/sim/contact.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -71,6 +72,193 @@ struct ControllerDeleter {
   void operator()(sw_controller* c) const noexcept { sw_destroy(c); }
 };
 
+sim::SimulatorOptions simulator_options(const RunOptions& o) {
+  sim::SimulatorOptions so;
+  so.seed = o.seed;
+  so.substeps = o.substeps;
+  so.contact.mu_static = o.mu_sim;
+  so.contact.mu_kinetic = o.mu_sim;
+  so.torque_limits = o.torque_limits != TorqueLimitMode::kOff;
+  so.torque_limit_model = o.torque_limits == TorqueLimitMode::kLever ? model::TorqueLimitModel::kLeverArm
+                                                                     : model::TorqueLimitModel::kUrdfConstant;
+  so.torque_lag_s = o.truth.torque_lag_s;
+  so.sensors.enabled = o.sensor_noise;
+  so.sensors.delay_ticks = static_cast<int>(std::lround(o.truth.sensor_delay_s / so.control_period_s));
+  return so;
+}
+
+// The stand the run starts from: on a slope the base as level as the legs allow (Sec. 4.2.1), or the simulator's
+// plane-aligned stand; the actuators already deliver the torques that hold it.
+model::JointVector start_stand(const RunOptions& o, sim::Simulator& simulator, RunResult& res) {
+  if (o.terrain == TerrainKind::kSlope || o.terrain == TerrainKind::kSlopeUp) {
+    const double tilt = reset_stand_level(simulator);
+    res.start_tilt_rad = tilt >= 0.0 ? tilt : o.angle_deg * std::acos(-1.0) / 180.0;
+  }
+  const model::JointVector tau_hold = holding_torques(simulator);
+  simulator.set_applied_torques(tau_hold);
+  res.start_base_z_m = simulator.state().p_WB.z();
+  return tau_hold;
+}
+
+// The output files' paths, and the controller's configuration (copied to controller.yaml when not empty).
+void prepare_outputs(const RunOptions& o, RunResult& res) {
+  res.controller_config = controller_yaml(o);
+  if (o.output_dir.empty()) return;
+  const std::filesystem::path dir(o.output_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) fail("cannot create the output directory '" + o.output_dir + "': " + ec.message());
+  res.summary_path = (dir / "summary.json").string();
+  res.controller_log_path = (dir / "controller.csv").string();
+  res.sim_log_path = (dir / "sim.csv").string();
+  const std::filesystem::path p = dir / "controller.yaml";
+  std::filesystem::remove(p, ec);  // a controller.yaml of an earlier run in the same directory would mislead
+  if (res.controller_config.empty()) return;
+  std::ofstream f(p);
+  if (!f) fail("cannot write the controller configuration '" + p.string() + "'");
+  f << res.controller_config;
+  res.controller_config_path = p.string();
+}
+
+JudgeCriteria criteria_of(const RunOptions& o, const RunResult& res, const sim::Simulator& simulator,
+                          const model::HyqModel& truth) {
+  JudgeCriteria c = o.criteria_overrides;
+  c.distance_m = o.distance_m;
+  c.mu_sim = o.mu_sim;
+  c.mu_ctrl = o.mu_ctrl;
+  c.assumed_normal_W = res.assumed_normal_W;
+  c.control_period_s = simulator.options().control_period_s;
+  c.sphere_names = hyq_sphere_names(truth);
+  return c;
+}
+
+// The 1 kHz loop and its ending: the walk asked for after a short stand (the estimator initialises on the first
+// ticks) and again every second while the controller answers SW_ERR_NOT_READY (a controller without a gait keeps
+// answering so: then the robot stands for the whole max time); done when the controller has stood for settle_s
+// after the distance was reached (60 s after it at the latest), linger_s after a fall or a safe stop, or at the max
+// time.
+class Loop {
+ public:
+  Loop(const RunOptions& o, sim::Simulator& simulator, sw_controller* controller, Judge& judge, ControllerLog* log,
+       const model::JointVector& tau_hold, const ProgressFn& progress)
+      : o_(o),
+        simulator_(simulator),
+        controller_(controller),
+        judge_(judge),
+        log_(log),
+        progress_(progress),
+        tau_(tau_hold),
+        start_x_(simulator.state().p_WB.x()),
+        max_time_(effective_max_time_s(o)),
+        walk_accepted_(o.distance_m <= 0.0) {
+    // The first reading: 1 ms under the holding torques, plus the sensor delay, so that the delayed readings the
+    // controller sees start fresh (the simulator repeats its first frame until its delay line has filled, and a
+    // repeated time stamp is a sensor fault for the controller).
+    sensors_ = simulator_.step(tau_hold);
+    for (int k = 0; k < simulator_.options().sensors.delay_ticks; ++k) sensors_ = simulator_.step(tau_hold);
+  }
+
+  /// Runs to the end; returns the end reason.
+  std::string run(RunResult& res) {
+    res.walk_status = o_.distance_m <= 0.0 ? SW_OK : SW_ERR_NOT_READY;
+    for (long tick = 0;; ++tick) {
+      const TruthSample truth = step(tick);
+      request_walk(res);
+      if (progress_ && tick % 100 == 0) report_progress(truth);
+      if (done(truth)) break;
+    }
+    if (cs_.have_telemetry) res.distance_est_m = cs_.telemetry.distance_walked_m;
+    return event_;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  TruthSample step(long tick) {
+    const Clock::time_point a = Clock::now();
+    cs_.step_status = sw_step(controller_, &sensors_, &cs_.command);
+    const Clock::time_point b = Clock::now();
+    cs_.tick_wall_s = std::chrono::duration<double>(b - a).count();
+    cs_.have_telemetry = sw_get_telemetry(controller_, &cs_.telemetry) == SW_OK &&
+                         sw_get_telemetry_ext(controller_, &cs_.telemetry_ext) == SW_OK;
+    for (int j = 0; j < kNumJoints; ++j) tau_[j] = cs_.command.tau_Nm[j];
+    sensors_ = simulator_.step(tau_);
+    const TruthSample truth = truth_sample(simulator_);
+    judge_.observe(truth, &cs_);
+    if (log_ != nullptr) log_->maybe_write(tick, truth, cs_);
+    return truth;
+  }
+
+  void request_walk(RunResult& res) {
+    const double t = simulator_.time_s();
+    if (walk_accepted_ || t < next_walk_request_s_) return;
+    res.walk_status = sw_walk(controller_, o_.distance_m);
+    walk_accepted_ = res.walk_status == SW_OK;
+    next_walk_request_s_ = t + 1.0;
+  }
+
+  // The run's progress, 0 … 1, never decreasing: the true travel over the distance for a walk (the robot's x may
+  // go back a little while its CoM moves over the next support triangle), the time for a stand.
+  void report_progress(const TruthSample& truth) {
+    Progress p;
+    p.sim_s = simulator_.time_s();
+    p.max_sim_s = max_time_;
+    p.distance_m = truth.base_pos_W.x() - start_x_;
+    p.phase = cs_.command.phase;
+    p.status = cs_.step_status;
+    const double fraction = o_.distance_m > 0.0 && walk_accepted_ ? p.distance_m / o_.distance_m : p.sim_s / max_time_;
+    progress_high_ = std::max(progress_high_, std::clamp(fraction, 0.0, 1.0));
+    p.fraction = progress_high_;
+    progress_(p);
+  }
+
+  bool done(const TruthSample& truth) {
+    const double t = simulator_.time_s();
+    if (event_.empty() && judge_.fell()) event_ = "fall", t_event_ = t;
+    if (event_.empty() && judge_.safe_stop()) event_ = "safe_stop", t_event_ = t;
+    if (!event_.empty() && t - t_event_ >= o_.linger_s) return true;
+    if (event_.empty() && o_.distance_m > 0.0 && walk_accepted_) {
+      const double travel = truth.base_pos_W.x() - start_x_;
+      const bool reached =
+          travel >= o_.distance_m || (cs_.have_telemetry && cs_.telemetry.distance_walked_m >= o_.distance_m);
+      if (reached && t_reached_ < 0.0) t_reached_ = t;
+      if (t_reached_ >= 0.0) {
+        if (cs_.command.phase != SW_PHASE_STAND) {
+          t_stand_since_ = -1.0;
+        } else if (t_stand_since_ < 0.0) {
+          t_stand_since_ = t;
+        }
+        if ((t_stand_since_ >= 0.0 && t - t_stand_since_ >= o_.settle_s) || t - t_reached_ >= 60.0) {
+          event_ = "distance";
+          return true;
+        }
+      }
+    }
+    if (t >= max_time_ - 0.5 * simulator_.options().control_period_s) {
+      if (event_.empty()) event_ = "max_time";
+      return true;
+    }
+    return false;
+  }
+
+  const RunOptions& o_;
+  sim::Simulator& simulator_;
+  sw_controller* controller_;
+  Judge& judge_;
+  ControllerLog* log_;
+  const ProgressFn& progress_;
+  model::JointVector tau_;
+  const double start_x_;
+  const double max_time_;
+  bool walk_accepted_;
+  double next_walk_request_s_ = 0.5;  // after a short stand
+  sw_sensors sensors_{};
+  ControllerSample cs_;
+  double t_reached_ = -1.0, t_stand_since_ = -1.0, t_event_ = -1.0;
+  double progress_high_ = 0.0;
+  std::string event_;
+};
+
 }  // namespace
 
 RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
@@ -84,71 +272,20 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
 
   // ---- truth: model, terrain, simulator, start pose ----
   const model::HyqModel truth = perturbed_model(o.truth);
-  const sim::Terrain terrain = make_terrain(o);
-  sim::SimulatorOptions so;
-  so.seed = o.seed;
-  so.substeps = o.substeps;
-  so.contact.mu_static = o.mu_sim;
-  so.contact.mu_kinetic = o.mu_sim;
-  so.torque_limits = o.torque_limits != TorqueLimitMode::kOff;
-  so.torque_limit_model = o.torque_limits == TorqueLimitMode::kLever ? model::TorqueLimitModel::kLeverArm
-                                                                     : model::TorqueLimitModel::kUrdfConstant;
-  so.torque_lag_s = o.truth.torque_lag_s;
-  so.sensors.enabled = o.sensor_noise;
-  so.sensors.delay_ticks = static_cast<int>(std::lround(o.truth.sensor_delay_s / so.control_period_s));
-  sim::Simulator simulator(truth, terrain, so);  // starts in reset_stand(): groove stand or the plane's stand
-  if (o.terrain == TerrainKind::kSlope || o.terrain == TerrainKind::kSlopeUp) {
-    // Base level, as the walk keeps it (Sec. 4.2.1), or as level as the legs allow; if nothing works, the
-    // simulator's stand aligned with the plane stays.
-    const double tilt = reset_stand_level(simulator);
-    res.start_tilt_rad = tilt >= 0.0 ? tilt : o.angle_deg * std::acos(-1.0) / 180.0;
-  }
-  const model::JointVector tau_hold = holding_torques(simulator);
-  simulator.set_applied_torques(tau_hold);
-  res.start_base_z_m = simulator.state().p_WB.z();
-  const double start_x = simulator.state().p_WB.x();
+  sim::Simulator simulator(truth, make_terrain(o), simulator_options(o));  // starts in reset_stand()
+  const model::JointVector tau_hold = start_stand(o, simulator, res);
 
-  // ---- output files ----
-  if (!o.output_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(o.output_dir, ec);
-    if (ec) fail("cannot create the output directory '" + o.output_dir + "': " + ec.message());
-    res.summary_path = (std::filesystem::path(o.output_dir) / "summary.json").string();
-    res.controller_log_path = (std::filesystem::path(o.output_dir) / "controller.csv").string();
-    res.sim_log_path = (std::filesystem::path(o.output_dir) / "sim.csv").string();
-  }
-  res.controller_config = controller_yaml(o);
-  if (!o.output_dir.empty()) {
-    const std::filesystem::path p = std::filesystem::path(o.output_dir) / "controller.yaml";
-    std::error_code ec;  // a controller.yaml of an earlier run in the same directory would mislead
-    std::filesystem::remove(p, ec);
-    if (!res.controller_config.empty()) {
-      std::ofstream f(p);
-      if (!f) fail("cannot write the controller configuration '" + p.string() + "'");
-      f << res.controller_config;
-      res.controller_config_path = p.string();
-    }
-  }
-
-  // ---- the controller, through the C ABI only ----
+  // ---- outputs, and the controller through the C ABI only ----
+  prepare_outputs(o, res);
   char error[512] = {0};
   std::unique_ptr<sw_controller, ControllerDeleter> controller(
       sw_create_from_yaml(res.controller_config.c_str(), error, sizeof error));
-
   const sw_terrain assumed = assumed_terrain(simulator, o);
   for (int k = 0; k < kNumLegs; ++k)
     res.assumed_normal_W[k] = Vec3(assumed.normal_W[k][0], assumed.normal_W[k][1], assumed.normal_W[k][2]);
 
-  JudgeCriteria criteria = o.criteria_overrides;
-  criteria.distance_m = o.distance_m;
-  criteria.mu_sim = o.mu_sim;
-  criteria.mu_ctrl = o.mu_ctrl;
-  criteria.assumed_normal_W = res.assumed_normal_W;
-  criteria.control_period_s = so.control_period_s;
-  criteria.sphere_names = hyq_sphere_names(truth);
-  Judge judge(criteria);
+  Judge judge(criteria_of(o, res, simulator, truth));
   judge.start(truth_sample(simulator));
-
   const auto finish = [&](const std::string& reason) {
     res.end_reason = reason;
     judge.finish(truth_sample(simulator));
@@ -168,102 +305,17 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
     return finish("terrain_rejected");
   }
 
+  // ---- the loop ----
   std::unique_ptr<ControllerLog> clog;
   if (!o.output_dir.empty()) {
     simulator.open_log(res.sim_log_path, o.log_rate_hz);
     clog = std::make_unique<ControllerLog>(res.controller_log_path, o.log_rate_hz, res.assumed_normal_W);
   }
-
-  // ---- the loop ----
-  const double max_time = effective_max_time_s(o);
-  const double dt = so.control_period_s;
-  // The walk is requested after a short stand (the estimator initialises on the first ticks) and again every
-  // second while the controller answers SW_ERR_NOT_READY (a controller without a gait keeps answering so: then the
-  // robot stands for the whole max time).
-  constexpr double kWalkRequestAfter_s = 0.5;
-  bool walk_accepted = o.distance_m <= 0.0;
-  double next_walk_request_s = kWalkRequestAfter_s;
-  res.walk_status = o.distance_m <= 0.0 ? SW_OK : SW_ERR_NOT_READY;
-
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point wall0 = Clock::now();
-  // The first reading: 1 ms under the holding torques, plus the sensor delay, so that the delayed readings the
-  // controller sees start fresh (the simulator repeats its first frame until its delay line has filled, and a
-  // repeated time stamp is a sensor fault for the controller).
-  sw_sensors sensors = simulator.step(tau_hold);
-  for (int k = 0; k < so.sensors.delay_ticks; ++k) sensors = simulator.step(tau_hold);
-  ControllerSample cs;
-  model::JointVector tau = tau_hold;
-  double t_reached = -1.0, t_stand_since = -1.0, t_event = -1.0;
-  std::string event;
-  for (long tick = 0;; ++tick) {
-    const Clock::time_point a = Clock::now();
-    cs.step_status = sw_step(controller.get(), &sensors, &cs.command);
-    const Clock::time_point b = Clock::now();
-    cs.tick_wall_s = std::chrono::duration<double>(b - a).count();
-    cs.have_telemetry = sw_get_telemetry(controller.get(), &cs.telemetry) == SW_OK &&
-                        sw_get_telemetry_ext(controller.get(), &cs.telemetry_ext) == SW_OK;
-    for (int j = 0; j < kNumJoints; ++j) tau[j] = cs.command.tau_Nm[j];
-    sensors = simulator.step(tau);
-    const TruthSample truth_now = truth_sample(simulator);
-    judge.observe(truth_now, &cs);
-    if (clog) clog->maybe_write(tick, truth_now, cs);
-    const double t = simulator.time_s();
-
-    if (!walk_accepted && t >= next_walk_request_s) {
-      res.walk_status = sw_walk(controller.get(), o.distance_m);
-      walk_accepted = res.walk_status == SW_OK;
-      next_walk_request_s = t + 1.0;
-    }
-    if (progress && tick % 100 == 0) {
-      Progress p;
-      p.sim_s = t;
-      p.max_sim_s = max_time;
-      p.distance_m = truth_now.base_pos_W.x() - start_x;
-      p.phase = cs.command.phase;
-      p.status = cs.step_status;
-      const double by_time = t / max_time;
-      p.fraction = o.distance_m > 0.0 && walk_accepted ? std::max(0.0, p.distance_m / o.distance_m) : by_time;
-      p.fraction = std::min(1.0, std::max(p.fraction, 0.0));
-      progress(p);
-    }
-
-    // ---- termination ----
-    if (event.empty() && judge.fell()) {
-      event = "fall";
-      t_event = t;
-    }
-    if (event.empty() && judge.safe_stop()) {
-      event = "safe_stop";
-      t_event = t;
-    }
-    if (!event.empty() && t - t_event >= o.linger_s) break;
-    if (event.empty() && o.distance_m > 0.0 && walk_accepted) {
-      const double travel = truth_now.base_pos_W.x() - start_x;
-      const bool reached =
-          travel >= o.distance_m || (cs.have_telemetry && cs.telemetry.distance_walked_m >= o.distance_m);
-      if (reached && t_reached < 0.0) t_reached = t;
-      if (t_reached >= 0.0) {
-        if (cs.command.phase == SW_PHASE_STAND) {
-          if (t_stand_since < 0.0) t_stand_since = t;
-        } else {
-          t_stand_since = -1.0;
-        }
-        // Done when the controller has stood for settle_s, or 60 s after the distance was reached at the latest.
-        if ((t_stand_since >= 0.0 && t - t_stand_since >= o.settle_s) || t - t_reached >= 60.0) {
-          event = "distance";
-          break;
-        }
-      }
-    }
-    if (t >= max_time - 0.5 * dt) {
-      if (event.empty()) event = "max_time";
-      break;
-    }
-  }
-  res.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+  const auto wall0 = std::chrono::steady_clock::now();
+  Loop loop(o, simulator, controller.get(), judge, clog.get(), tau_hold, progress);
+  const std::string event = loop.run(res);
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.have_counters = sw_get_counters(controller.get(), &res.counters) == SW_OK;
-  if (cs.have_telemetry) res.distance_est_m = cs.telemetry.distance_walked_m;
   simulator.close_log();
   clog.reset();
   res.sim_s = simulator.time_s();

@@ -55,11 +55,21 @@ class Json {
     out_ += '"';
     for (const char c : s) {
       switch (c) {
-        case '"': out_ += "\\\""; break;
-        case '\\': out_ += "\\\\"; break;
-        case '\n': out_ += "\\n"; break;
-        case '\t': out_ += "\\t"; break;
-        case '\r': out_ += "\\r"; break;
+        case '"':
+          out_ += "\\\"";
+          break;
+        case '\\':
+          out_ += "\\\\";
+          break;
+        case '\n':
+          out_ += "\\n";
+          break;
+        case '\t':
+          out_ += "\\t";
+          break;
+        case '\r':
+          out_ += "\\r";
+          break;
         default:
           if (static_cast<unsigned char>(c) < 0x20) {
             char buf[8];
@@ -117,12 +127,18 @@ void vec3(Json& j, const char* key, const Vec3& v) {
 
 const char* status_name(int s) {
   switch (s) {
-    case SW_OK: return "ok";
-    case SW_DEGRADED: return "degraded";
-    case SW_SAFE_STOP: return "safe_stop";
-    case SW_ERR_INVALID_ARGUMENT: return "invalid_argument";
-    case SW_ERR_NOT_READY: return "not_ready";
-    default: return "unknown";
+    case SW_OK:
+      return "ok";
+    case SW_DEGRADED:
+      return "degraded";
+    case SW_SAFE_STOP:
+      return "safe_stop";
+    case SW_ERR_INVALID_ARGUMENT:
+      return "invalid_argument";
+    case SW_ERR_NOT_READY:
+      return "not_ready";
+    default:
+      return "unknown";
   }
 }
 
@@ -137,19 +153,17 @@ const char* qp_status_name(int s) {
   return s >= 0 && s <= 6 ? kNames[s] : "unknown";
 }
 
-}  // namespace
+// ---- the sections of summary.json, in document order (docs/groove.md documents every key) ----
 
-std::string summary_json(const RunResult& r) {
+// The verdict and the headline numbers of the ground truth.
+void headline(Json& j, const RunResult& r) {
   const JudgeReport& g = r.judge;
-  const RunOptions& o = r.options;
-  Json j;
-  j.begin_object();
   j.boolean("pass", r.pass);
   j.string("end_reason", r.end_reason);
   j.number("distance_m", g.distance_m);
   j.number("distance_com_m", g.com_distance_m);
   j.number("distance_est_m", r.distance_est_m);
-  j.number("distance_target_m", o.distance_m);
+  j.number("distance_target_m", r.options.distance_m);
   j.number("max_stance_slip_m", g.max_stance_slip_m);
   per_foot(j, "slip_per_foot_m", g.max_slip_per_foot_m);
   j.begin_object("stances_per_foot");
@@ -181,7 +195,9 @@ std::string summary_json(const RunResult& r) {
   j.boolean("safe_stop", g.safe_stop);
   j.number("first_safe_stop_s", g.first_safe_stop_s);
   j.number("ok_fraction", g.ok_fraction);
+}
 
+void criteria(Json& j, const JudgeReport& g) {
   j.begin_array("criteria");
   for (const Criterion& c : g.criteria) {
     j.begin_object();
@@ -194,7 +210,9 @@ std::string summary_json(const RunResult& r) {
     j.end_object();
   }
   j.end_array();
+}
 
+void statuses(Json& j, const JudgeReport& g) {
   j.begin_object("statuses");
   j.integer("ticks", g.ticks);
   j.integer("ok", g.status_ok);
@@ -206,7 +224,10 @@ std::string summary_json(const RunResult& r) {
   j.begin_object("phase_ticks");
   for (const auto& [p, n] : g.phase_ticks) j.integer(phase_name(p), n);
   j.end_object();
+}
 
+void qp(Json& j, const RunResult& r) {
+  const JudgeReport& g = r.judge;
   j.begin_object("qp");
   j.integer("samples", g.qp_samples);
   j.integer("uncertified", g.qp_uncertified);
@@ -230,39 +251,40 @@ std::string summary_json(const RunResult& r) {
     j.integer("fallbacks", static_cast<long long>(r.counters.qp_fallbacks));
   }
   j.end_object();
+}
 
+// Fault ticks: from the per-tick sw_command.faults; the ABI's own counters next to them when available.
+void faults_and_counters(Json& j, const RunResult& r) {
+  const JudgeReport& g = r.judge;
   j.begin_object("saturation_s");
   for (int i = 0; i < kNumJoints; ++i) j.number(joint_name(i), g.saturation_s[i]);
   j.end_object();
-
-  // Fault ticks: from the per-tick sw_command.faults; the ABI's own counters next to them when available.
-  j.begin_object("faults");
-  for (int b = 0; b < SW_NUM_FAULT_BITS; ++b) {
+  const auto bit_name = [&r](int b) {
     const std::string& name = r.fault_names[static_cast<std::size_t>(b)];
-    j.integer(name.empty() ? "bit" + std::to_string(b) : name, g.fault_ticks[static_cast<std::size_t>(b)]);
-  }
+    return name.empty() ? "bit" + std::to_string(b) : name;
+  };
+  j.begin_object("faults");
+  for (int b = 0; b < SW_NUM_FAULT_BITS; ++b) j.integer(bit_name(b), g.fault_ticks[static_cast<std::size_t>(b)]);
   j.end_object();
-  if (r.have_counters) {
-    j.begin_object("counters");
-    j.integer("steps", static_cast<long long>(r.counters.steps));
-    j.integer("status_ok", static_cast<long long>(r.counters.status_ok));
-    j.integer("status_degraded", static_cast<long long>(r.counters.status_degraded));
-    j.integer("status_safe_stop", static_cast<long long>(r.counters.status_safe_stop));
-    j.integer("status_invalid_argument", static_cast<long long>(r.counters.status_invalid_argument));
-    j.integer("status_not_ready", static_cast<long long>(r.counters.status_not_ready));
-    j.integer("qp_solves", static_cast<long long>(r.counters.qp_solves));
-    j.integer("qp_fallbacks", static_cast<long long>(r.counters.qp_fallbacks));
-    j.integer("terrain_rejected", static_cast<long long>(r.counters.terrain_rejected));
-    j.begin_object("fault_ticks");
-    for (int b = 0; b < SW_NUM_FAULT_BITS; ++b) {
-      const std::string& name = r.fault_names[static_cast<std::size_t>(b)];
-      j.integer(name.empty() ? "bit" + std::to_string(b) : name,
-                static_cast<long long>(r.counters.fault_ticks[b]));
-    }
-    j.end_object();
-    j.end_object();
-  }
+  if (!r.have_counters) return;
+  const sw_counters& k = r.counters;
+  j.begin_object("counters");
+  j.integer("steps", static_cast<long long>(k.steps));
+  j.integer("status_ok", static_cast<long long>(k.status_ok));
+  j.integer("status_degraded", static_cast<long long>(k.status_degraded));
+  j.integer("status_safe_stop", static_cast<long long>(k.status_safe_stop));
+  j.integer("status_invalid_argument", static_cast<long long>(k.status_invalid_argument));
+  j.integer("status_not_ready", static_cast<long long>(k.status_not_ready));
+  j.integer("qp_solves", static_cast<long long>(k.qp_solves));
+  j.integer("qp_fallbacks", static_cast<long long>(k.qp_fallbacks));
+  j.integer("terrain_rejected", static_cast<long long>(k.terrain_rejected));
+  j.begin_object("fault_ticks");
+  for (int b = 0; b < SW_NUM_FAULT_BITS; ++b) j.integer(bit_name(b), static_cast<long long>(k.fault_ticks[b]));
+  j.end_object();
+  j.end_object();
+}
 
+void controller(Json& j, const RunResult& r) {
   j.begin_object("controller");
   j.string("config_yaml", r.controller_config);
   j.string("config_path", r.controller_config_path);
@@ -274,7 +296,9 @@ std::string summary_json(const RunResult& r) {
   for (int k = 0; k < kNumLegs; ++k) vec3(j, nullptr, r.assumed_normal_W[k]);
   j.end_array();
   j.end_object();
+}
 
+void options(Json& j, const RunOptions& o) {
   j.begin_object("options");
   j.string("terrain", terrain_name(o.terrain));
   j.number("angle_deg", o.angle_deg);
@@ -301,15 +325,16 @@ std::string summary_json(const RunResult& r) {
   j.integer("substeps", o.substeps);
   j.number("log_rate_hz", o.log_rate_hz);
   j.end_object();
+}
 
+void files_and_stances(Json& j, const RunResult& r) {
   j.begin_object("files");
   j.string("summary", r.summary_path);
   j.string("controller_log", r.controller_log_path);
   j.string("sim_log", r.sim_log_path);
   j.end_object();
-
   j.begin_array("stances");
-  for (const StanceRecord& s : g.stances) {
+  for (const StanceRecord& s : r.judge.stances) {
     j.begin_object();
     j.string("leg", kLegNames[s.leg]);
     j.number("t_touchdown_s", s.t_touchdown_s);
@@ -320,6 +345,21 @@ std::string summary_json(const RunResult& r) {
     j.end_object();
   }
   j.end_array();
+}
+
+}  // namespace
+
+std::string summary_json(const RunResult& r) {
+  Json j;
+  j.begin_object();
+  headline(j, r);
+  criteria(j, r.judge);
+  statuses(j, r.judge);
+  qp(j, r);
+  faults_and_counters(j, r);
+  controller(j, r);
+  options(j, r.options);
+  files_and_stances(j, r);
   j.end_object();
   return j.text() + "\n";
 }
@@ -346,8 +386,8 @@ std::string ControllerLog::header() {
   for (const char* leg : kLegNames) {
     for (const char* what : {"grf_des_", "grf_est_", "f_sim_"})
       for (const char* ax : {"_x", "_y", "_z"}) add(what, leg, ax);
-    for (const char* what : {"fn_sim_", "ft_sim_", "fn_des_", "ft_des_", "stance_", "contact_est_", "contact_sim_",
-                             "f_max_", "slip_"})
+    for (const char* what :
+         {"fn_sim_", "ft_sim_", "fn_des_", "ft_des_", "stance_", "contact_est_", "contact_sim_", "f_max_", "slip_"})
       add(what, leg);
   }
   for (int i = 0; i < kNumJoints; ++i) add("tau_pd_", std::to_string(i).c_str());
