@@ -53,6 +53,7 @@ void WholeBodyController::reset() noexcept {
   grf_.reset();
   prev_stance_ = {};
   have_prev_stance_ = false;
+  for (StanceReference& r : stance_ref_) r.valid = false;
   for (auto& a : anchor_W_) a.setZero();
   for (auto& o : entry_offset_B_) o.setZero();
   entry_age_s_.fill(0.0);
@@ -144,6 +145,19 @@ void WholeBodyController::damping_only(const ControlInput& in, ControlOutput& ou
   out.halt = halt_;
   out.consecutive_fallbacks = consecutive_fallbacks_;
   ++counters_.invalid_inputs;
+}
+
+const WholeBodyController::StanceReference& WholeBodyController::stance_reference(Leg l,
+                                                                                  const Vec3& p_B) noexcept {
+  StanceReference& r = stance_ref_[static_cast<std::size_t>(l)];
+  if (r.valid && r.p_B == p_B) return r;  // the same foot target (a still desired pose): the same answer
+  model::LegKinematics k;  // the leg at its reference (the IK fills it from its own cosines and sines)
+  r.q_ref.setZero();
+  r.status = model_.inverse_kinematics(l, p_B, r.q_ref, &k);
+  r.J = k.J_B;
+  r.p_B = p_B;
+  r.valid = p_B.allFinite();
+  return r;
 }
 
 Mat3 WholeBodyController::contact_jacobian_W(const ControlInput& in, const model::RobotKinematics& kin,
@@ -394,19 +408,16 @@ void WholeBodyController::compute(const ControlInput& in, const model::RobotKine
           entry_age_s_[u] += 1.0 / config_.control_rate_hz;
         }
       }
-      Vec3 q_ref = q_leg;
-      model::LegKinematics k_ref;  // the leg at its reference (the IK fills it from its own cosines and sines)
-      const model::HyqModel::IkStatus ik = model_.inverse_kinematics(l, p_B, q_ref, &k_ref);
+      const StanceReference& ref = stance_reference(l, p_B);
+      const bool solved = ref.status == model::HyqModel::IkStatus::kOk ||
+                          ref.status == model::HyqModel::IkStatus::kOutsideJointLimits;
+      const Vec3 q_ref = solved ? ref.q_ref : q_leg;  // unreachable: hold the measured angles
       Vec3 qd_ref = Vec3::Zero();
-      if (ik != model::HyqModel::IkStatus::kOk) {
-        out.faults |= kFaultReferenceIk;
-        if (ik != model::HyqModel::IkStatus::kOutsideJointLimits) q_ref = q_leg;
-      }
-      if (ik == model::HyqModel::IkStatus::kOk || ik == model::HyqModel::IkStatus::kOutsideJointLimits) {
+      if (ref.status != model::HyqModel::IkStatus::kOk) out.faults |= kFaultReferenceIk;
+      if (solved) {
         // q̇_ref = J(q_ref)⁻¹ ṗ_B,ref, the time derivative of the reference (corrected eq. 11). Rates only away from
         // the stretched-knee singularity: |det J| = σ₁σ₂σ₃ (m³/rad³; ≈ 1e-2 at the stand pose) is a cheap guard.
-        const Mat3& Jf = k_ref.J_B;
-        if (std::abs(Jf.determinant()) > 1e-6) qd_ref = model::solve_3x3(Jf, v_B);
+        if (std::abs(ref.J.determinant()) > 1e-6) qd_ref = model::solve_3x3(ref.J, v_B);
       }
       out.q_ref.segment<3>(3 * leg) = q_ref;
       out.qd_ref.segment<3>(3 * leg) = qd_ref;

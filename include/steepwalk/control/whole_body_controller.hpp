@@ -161,6 +161,17 @@ class WholeBodyController {
   [[nodiscard]] const GrfOptimizer& grf_optimizer() const noexcept { return grf_; }
 
  private:
+  // The closed-form IK of a stance leg's Sec. 3.1 reference (foot target p_B in B) and the foot Jacobian there,
+  // remembered per leg: while the desired pose stands still (stand, unload, swing) the target repeats bit for bit and
+  // so does the answer.
+  struct StanceReference {
+    bool valid = false;
+    Vec3 p_B = Vec3::Zero();
+    model::HyqModel::IkStatus status = model::HyqModel::IkStatus::kInvalidInput;
+    Vec3 q_ref = Vec3::Zero();  // written by the IK when status is kOk or kOutsideJointLimits
+    Mat3 J = Mat3::Zero();      // ∂foot/∂q at q_ref
+  };
+  const StanceReference& stance_reference(model::Leg l, const Vec3& p_B) noexcept;
   void compute(const ControlInput& in, const model::RobotKinematics* kinematics, ControlOutput& out) noexcept;
   const model::RobotKinematics& kinematics_of(const ControlInput& in, const model::RobotKinematics* given) noexcept;
   // R_WB ∂p_contact/∂q_leg of a stance leg (eq. 9's J_i, f in W).
@@ -200,6 +211,7 @@ class WholeBodyController {
   bool halt_ = false;
   ControllerCounters counters_{};
   model::RobotKinematics kin_{};  // the input's kinematics when the caller gave none
+  std::array<StanceReference, kNumLegs> stance_ref_{};
 };
 
 }  // namespace steepwalk::control
