@@ -17,6 +17,8 @@ endif()
 option(STEEPWALK_BUILD_TESTS "Build the unit, property and conformance tests" ON)
 option(STEEPWALK_BUILD_VERIFICATION "Build verification/ (links CGAL and FCL; slow to compile)" ON)
 option(STEEPWALK_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(STEEPWALK_BUILD_RELEASE_ONLY_TESTS
+       "Build the tests that only a Release build runs (labels acceptance, release-only, bench; the sanitizer and coverage presets exclude them)" ON)
 option(STEEPWALK_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 option(STEEPWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STEEPWALK_COVERAGE "Build with coverage instrumentation" OFF)

@@ -27,11 +27,16 @@ function(steepwalk_add_module module)
 endfunction()
 
 # steepwalk_add_test(<name> SOURCES ... [LIBS ...] REQS SW-... [LABELS ...] [ARGS ...] [ENV K=V ...] [TIMEOUT s])
+# Tests labelled acceptance, release-only or bench are not built when STEEPWALK_BUILD_RELEASE_ONLY_TESTS is OFF.
 # Property tests pass ENV "RC_PARAMS=seed=<s> max_success=<n>" so that every run states and reuses its seed.
 # Registers a Boost.Test executable as one ctest. Each requirement ID in REQS becomes a ctest label, which is how
 # the traceability check (tests/spec) finds the evidence for a requirement.
 function(steepwalk_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT;WORKING_DIRECTORY" "SOURCES;LIBS;REQS;LABELS;ARGS;ENV" ${ARGN})
+  # A build whose test preset excludes these labels (sanitizer, coverage) does not compile them either.
+  if(NOT STEEPWALK_BUILD_RELEASE_ONLY_TESTS AND ARG_LABELS MATCHES "(^|;)(acceptance|release-only|bench)(;|$)")
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   steepwalk_warnings(${name})

@@ -513,8 +513,9 @@ requirements:
     statement: >-
       Module dependencies point one way: base (the contract idiom) depends on nothing of steepwalk and every module
       may use it; qp and model depend on nothing else of steepwalk; estimation and safety on model; control on model
-      and qp; gait on control; the C ABI composes the tick; the simulator uses model only. No core module links CGAL,
-      FCL, MuJoCo or the simulator; CGAL and FCL are linked in verification/ alone.
+      and qp; gait on control; the tick module composes them and the C ABI is marshalling over the tick; the simulator
+      uses model only. No core module links CGAL, FCL, MuJoCo or the simulator; CGAL and FCL may be linked in
+      verification/ alone.
     source: "issue 2 §1 (module graph); docs/architecture.md"
     verification: "test: tests/spec/check_module_graph.py over the link properties CMake configured (module_graph.txt)"
     tests: [build_module_graph]

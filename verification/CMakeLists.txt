@@ -1,4 +1,5 @@
-# verification/: exact-arithmetic (CGAL) and collision (FCL) checks; the only place those libraries are linked.
+# verification/: exact-arithmetic (CGAL) cross-checks; the only place CGAL (and FCL, for the collision checks to come) may
+# be linked.
 find_package(CGAL REQUIRED)
 
 # SW-VER-001..003: the QP solver against CGAL's exact rational QP solver — random small integer problems (cold and

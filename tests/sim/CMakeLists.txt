@@ -36,7 +36,9 @@ if(STEEPWALK_MUJOCO_LIBRARY AND STEEPWALK_MUJOCO_INCLUDE_DIR)
     LABELS sim physics release-only
     ENV "RC_PARAMS=seed=20261214 max_success=300"
     TIMEOUT 300)
-  target_include_directories(sim_mujoco_crosscheck SYSTEM PRIVATE ${STEEPWALK_MUJOCO_INCLUDE_DIR})
+  if(TARGET sim_mujoco_crosscheck)  # not in a build without the Release-only tests
+    target_include_directories(sim_mujoco_crosscheck SYSTEM PRIVATE ${STEEPWALK_MUJOCO_INCLUDE_DIR})
+  endif()
 else()
   message(STATUS "steepwalk: MuJoCo not found; sim_mujoco_crosscheck (the independent-engine cross-check) is not built")
 endif()

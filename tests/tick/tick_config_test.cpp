@@ -209,8 +209,10 @@ BOOST_AUTO_TEST_CASE(wrong_types_and_syntax_are_named) {
       {"controller:\n  mu: [0.5\n", "YAML syntax error"},
       {"- 1\n- 2\n", "the document must be a mapping of sections"},
   };
-  for (const auto& [yaml, expected] : cases)
-    BOOST_TEST(contains(message_of([&] { (void)TickConfig::from_yaml(yaml); }), expected), yaml);
+  for (const auto& c : cases) {
+    const std::string& yaml = c.first;  // (a lambda may not capture a structured binding in C++20)
+    BOOST_TEST(contains(message_of([&] { (void)TickConfig::from_yaml(yaml); }), c.second), yaml);
+  }
 }
 
 // A value out of its range is named with its section, as the file spells it, in the shortest round-trip form.
@@ -234,8 +236,10 @@ BOOST_AUTO_TEST_CASE(out_of_range_values_are_named_with_their_section) {
        "configuration: model.cylinder_force_max_N = 0 is out of range; allowed: (0, 1e+06]"},
       {"damping: 0\n", "configuration: damping = 0 is out of range; allowed: (0, inf)"},
   };
-  for (const auto& [yaml, expected] : cases)
-    BOOST_TEST(message_of([&] { (void)TickConfig::from_yaml(yaml); }) == expected, yaml);
+  for (const auto& c : cases) {
+    const std::string& yaml = c.first;
+    BOOST_TEST(message_of([&] { (void)TickConfig::from_yaml(yaml); }) == c.second, yaml);
+  }
 }
 
 // TickModel validates once, at construction: a configuration filled in C++ gets the same messages.
