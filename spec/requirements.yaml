@@ -286,6 +286,14 @@ requirements:
 
   # Requirements of steepwalk::model (HyQ model), drafted by helper "model" for the merge into spec/requirements.yaml.
   # Reference data: shared/hyq/hyq_model.yaml (source keys S1, S2, D: PROVENANCE.md). Tests read it at run time.
+  - id: SW-MODEL-030
+    statement: >-
+      model::rotation_vector(R) is the log map of a rotation (axis·angle, angle in [0, π]; the e(·) of eq. 4, shared
+      by the controller's orientation error and the estimator's rolling feet): within 1e-12 rad of Eigen::AngleAxisd
+      at every angle below π − 1e-6 and the same rotation beyond; the identity gives exactly zero.
+    source: "paper eq. 4; issue 12 §3 (four AngleAxis conversions per tick in the estimator)"
+    verification: "test: model_kinematics rotation_vector_is_the_log_map_at_every_angle (RapidCheck, angles dense near 0, 0.05 rad, π/2 and π), rotation_vector_of_the_identity_is_zero; control_wbc rotation_vector_is_the_inverse_of_angle_axis"
+    tests: [model_kinematics, control_wbc]
   - id: SW-MODEL-020
     statement: >-
       HyqModel is immutable: no query changes it (no memo, no mutable member), so one instance is shared by const
@@ -1804,10 +1812,14 @@ requirements:
     statement: >-
       scripts/report/make_report.py writes a self-contained report.html (no external references) with the paper's
       Fig. 6 (CoM tracking), Fig. 7 (base orientation), Fig. 8 (LF desired vs estimated GRFs) and Fig. 9 (all GRFs
-      against the friction-cone bounds for μ 0.5 and 1.0) made from the run and embedded as base64 PNGs, and a table of
-      the criteria and headline numbers; `steepwalk groove` runs it unless --no-report.
-    source: "issue 5 §2 (report.html, self-contained, Fig. 6–9, headline numbers)"
-    verification: "test — harness_cli_report checks four decodable PNG data URIs, no external src/href, the figure titles and table rows"
+      against the friction-cone bounds for μ 0.5 and 1.0) made from the run and embedded as base64 PNGs, a table of the
+      run's options, a table of the criteria with the requirement ID of each, and the headline numbers, among them the
+      slowest sw_step with its tick index and time (summary.json tick_time_us max_tick, max_time_s) and whether it was
+      the tick's work or the machine: from that tick's instruction count when tick_instructions.txt
+      (scripts/callgrind-walk --ticks-out) lies beside the run, else the command that counts it; `steepwalk groove`
+      runs it unless --no-report.
+    source: "issue 5 §2 (report.html, self-contained, Fig. 6–9, headline numbers); issue 12 §5 (IDs, options table, the sw_step maximum explained)"
+    verification: "test — harness_cli_report checks four decodable PNG data URIs, no external src/href, the figure titles and table rows, the requirement IDs and the options table, the slowest tick's index and the verdict from a tick_instructions.txt"
     tests: [harness_cli_report]
   - id: SW-HARN-010
     statement: >-
@@ -2175,6 +2187,27 @@ requirements:
     source: "paper Sec. 3.3 (stepL = stepLoff forward w.r.t. the hip); docs/gait.md, Height on a slope"
     verification: "test: gait_unit swing_target_is_step_length_from_below_the_hip_on_a_slope (foothold stepLoff·cos θ ahead of the hip horizontally, on the plane; the hip's own t-coordinate would be > 0.1 m further); harness_accept_uphill15"
     tests: [gait_unit, harness_accept_uphill15]
+  - id: SW-GAIT-022
+    statement: >-
+      No tick carries a whole step plan. The Sec. 3.1 plan of a step (support region by iterative projection, the
+      target d inside its largest edge, the 3-foot GRF QP checks, the reach-limited height of SW-GAIT-120) runs in
+      units of at most one LP, one QP check or four heights; the walk plans the next step one unit per tick while it
+      stands and in the last 1 s of a walking load (StaticWalk::plan_ahead, which the tick calls after the
+      whole-body controller when its GRF QP did not need the torque-row stage), and starts the step with that plan
+      when the stance foot centres are within 1 cm (the sensor noise moves them by ≈ 2 mm from tick to tick) and
+      their normals within 0.01 of the plan's (same leg, μ, heading and CoM height),
+      otherwise it plans in the step's first tick (counted: plans_ahead, synchronous_plans). A plan in units is the
+      plan in one call, bit for bit. The height search of a load (eq. 12) or of the stand's recentring tries four
+      heights in the phase's first tick and the rest in the next ticks (deferred_heights); its spline then ends when
+      the phase's would have.
+    source: "issue 12 §3 (the phase-start IK search and the region LPs are the largest ticks: under 3× the median)"
+    verification: >-
+      test: gait_unit region_projection_one_lp_per_step_is_the_whole_projection,
+      step_plan_in_slices_is_the_plan_in_one_call, walk_starts_every_step_with_the_plan_made_ahead (5 steps, every one
+      from its plan ahead, equal to a plan made in the tick), a_plan_whose_feet_moved_is_made_again_in_the_tick,
+      height_search_in_slices_and_a_deferred_load_height, update_allocates_nothing; the largest tick of the default
+      50° walk: scripts/callgrind-walk (docs/performance.md)
+    tests: [gait_unit]
   - id: SW-HARN-132
     statement: >-
       Acceptance: a 15° slope rising in the walking direction, base kept horizontal, 2 m: passes every criterion of the

@@ -160,7 +160,69 @@ def fmt(v, digits=4):
     return html.escape(str(v))
 
 
-def headline_rows(s):
+# The judge's criteria and the requirements that define them (spec/requirements.yaml).
+CRITERION_REQUIREMENTS = {
+    "distance": "SW-HARN-002",
+    "no_fall": "SW-HARN-003",
+    "stance_slip": "SW-HARN-004",
+    "no_link_contact": "SW-HARN-005",
+    "no_safe_stop": "SW-HARN-006",
+    "ok_fraction": "SW-HARN-006",
+    "qp_certified": "SW-HARN-006",
+}
+
+
+def read_tick_instructions(out_dir):
+    """Per-tick instruction counts written by `scripts/callgrind-walk --ticks-out <out>/tick_instructions.txt`."""
+    path = os.path.join(out_dir, "tick_instructions.txt")
+    if not os.path.exists(path):
+        return None
+    with open(path, encoding="utf-8") as f:
+        return [int(line) for line in f if line.strip()]
+
+
+def slowest_tick_text(s, out_dir):
+    """Whether the largest sw_step wall time was the controller's work or the machine (SW-HARN-009)."""
+    tick = s.get("qp", {}).get("tick_time_us", {})
+    k = tick.get("max_tick", -1)
+    p50 = tick.get("p50") or 0.0
+    mx = tick.get("max") or 0.0
+    if k is None or k < 0 or not p50:
+        return "n/a"
+    wall_ratio = mx / p50
+    text = (f"{fmt(mx, 3)} us at tick {k} (t = {fmt(tick.get('max_time_s'), 6)} s), {fmt(wall_ratio, 3)}x the "
+            f"median wall time. ")
+    counts = read_tick_instructions(out_dir)
+    if counts and k < len(counts):
+        median = sorted(counts)[len(counts) // 2]
+        ratio = counts[k] / median
+        largest = max(counts)
+        verdict = ("the machine (preemption, page or cache misses): the tick's own work was "
+                   if wall_ratio > 2.0 * ratio else "the tick: its work was ")
+        text += (f"That tick executed {counts[k]} instructions, {ratio:.2f}x the median tick's {median} (callgrind, "
+                 f"tick_instructions.txt; the largest tick of the walk: {largest}, {largest / median:.2f}x): "
+                 f"{verdict}{ratio:.2f}x an ordinary tick's.")
+    else:
+        text += ("Its instruction count tells the tick from the machine: scripts/callgrind-walk --ticks-out "
+                 "&lt;out&gt;/tick_instructions.txt with this run's options counts every tick of the same walk (about "
+                 "15 minutes), and this report then names the cause. The default walk's largest tick is under 3x "
+                 "its median in instructions (SW-GAIT-022, docs/performance.md), so a maximum far above 3x the "
+                 "median wall time is the machine.")
+    return text
+
+
+def options_table(o):
+    rows = []
+    for key, value in o.items():
+        if isinstance(value, dict):
+            value = ", ".join(f"{k} {json.dumps(v)}" for k, v in value.items())
+        elif isinstance(value, str):
+            value = value or "(none)"
+        rows.append(f"<tr><th>{html.escape(str(key))}</th><td>{html.escape(str(value))}</td></tr>")
+    return "<table>" + "".join(rows) + "</table>"
+
+
+def headline_rows(s, out_dir):
     qp = s.get("qp", {})
     tick = qp.get("tick_time_us", {})
     slip = s.get("slip_per_foot_m", {})
@@ -181,8 +243,9 @@ def headline_rows(s):
         ("QP iterations mean / max", f"{fmt(qp.get('iterations_mean'), 3)} / {fmt(qp.get('iterations_max'))}"),
         ("QP KKT residual max", fmt(qp.get("kkt_max"), 3)),
         ("wrench residual mean / max", f"{fmt(qp.get('wrench_residual_mean'), 3)} / {fmt(qp.get('wrench_residual_max'), 3)}"),
-        ("sw_step wall time mean / p99 / max", f"{fmt(tick.get('mean'), 3)} / {fmt(tick.get('p99'), 3)} / "
-                                                f"{fmt(tick.get('max'), 3)} us"),
+        ("sw_step wall time median / mean / p99 / max", f"{fmt(tick.get('p50'), 3)} / {fmt(tick.get('mean'), 3)} / "
+                                                         f"{fmt(tick.get('p99'), 3)} / {fmt(tick.get('max'), 3)} us"),
+        ("the slowest sw_step: the tick or the machine?", slowest_tick_text(s, out_dir)),
         ("torque saturation time per joint",
          ", ".join(f"{k} {fmt(v, 3)} s" for k, v in s.get("saturation_s", {}).items() if v) or "none"),
         ("safety events (ticks per fault bit)",
@@ -215,20 +278,25 @@ def make_report(out_dir, quiet=False):
         ".pass{color:#060;font-weight:bold}.fail{color:#b00;font-weight:bold}img{max-width:100%}</style>",
         "</head><body>",
         f"<h1>{title}</h1>",
-        "<p>Judged from the simulator's ground truth only (SW-HARN-002 ... 006); the controller was driven through its "
-        "C ABI. Options: " + html.escape(json.dumps(o)) + "</p>",
+        "<p>Judged from the simulator's ground truth and the controller's statuses only (requirements SW-HARN-002 ... "
+        "006 of spec/requirements.yaml, one per criterion below); the controller was driven through its C ABI "
+        "(SW-HARN-001).</p>",
+        "<h2>Run options</h2>",
+        options_table(o),
         "<h2>Criteria</h2>",
-        "<table><tr><th>criterion</th><th>value</th><th>required</th><th>result</th><th>detail</th></tr>",
+        "<table><tr><th>criterion</th><th>requirement</th><th>value</th><th>required</th><th>result</th>"
+        "<th>detail</th></tr>",
     ]
     for crit in s.get("criteria", []):
         ok = crit.get("pass")
         parts.append(
-            f"<tr><td>{html.escape(crit.get('name', ''))}</td><td>{fmt(crit.get('value'))}</td>"
+            f"<tr><td>{html.escape(crit.get('name', ''))}</td>"
+            f"<td>{CRITERION_REQUIREMENTS.get(crit.get('name', ''), '')}</td><td>{fmt(crit.get('value'))}</td>"
             f"<td>{html.escape(crit.get('relation', ''))} {fmt(crit.get('threshold'))}</td>"
             f"<td class=\"{'pass' if ok else 'fail'}\">{'pass' if ok else 'FAIL'}</td>"
             f"<td>{html.escape(crit.get('detail', ''))}</td></tr>")
     parts.append("</table><h2>Headline numbers</h2><table>")
-    for name, value in headline_rows(s):
+    for name, value in headline_rows(s, out_dir):
         parts.append(f"<tr><th>{html.escape(name)}</th><td>{value}</td></tr>")
     parts.append("</table>")
     for caption, b64 in figures:

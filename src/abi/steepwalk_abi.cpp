@@ -160,7 +160,7 @@ int32_t sw_get_telemetry_ext(const sw_controller* c, sw_telemetry_ext* out) {
   copy(out->wrench_des, t.wrench_des);
   out->wrench_residual = t.wrench_residual;
   copy(out->com_est_W, t.com_est_W);
-  copy(out->base_rpy_rad, t.base_rpy_rad);
+  copy(out->base_rpy_rad, t.base_rpy_rad());
   copy(out->swing_foot_des_W, t.swing_foot_des_W);
   out->time_s = t.time_s;
   return SW_OK;

@@ -1,6 +1,8 @@
 // Centroidal PD laws and stance references (centroidal.hpp).
 #include <steepwalk/control/centroidal.hpp>
 
+#include <steepwalk/model/rotation.hpp>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -8,17 +10,7 @@
 
 namespace steepwalk::control {
 
-Vec3 rotation_vector(const Mat3& R) noexcept {
-  // Eigen's AngleAxis goes through the quaternion, which is well conditioned at every angle, unlike acos of the
-  // trace near 0 and π.
-  const Eigen::Quaterniond q(R);
-  Eigen::Quaterniond qn = q.normalized();
-  if (qn.w() < 0.0) qn.coeffs() = -qn.coeffs();  // angle in [0, π]
-  const double s = qn.vec().norm();
-  const double angle = 2.0 * std::atan2(s, qn.w());
-  if (s < 1e-12) return 2.0 * qn.vec();  // first order: small angle
-  return (angle / s) * qn.vec();
-}
+Vec3 rotation_vector(const Mat3& R) noexcept { return model::rotation_vector(R); }
 
 Vec6 desired_wrench(const ControllerConfig& gains, double mass_kg, const Mat3& inertia_W, const CentroidalState& state,
                     const CentroidalReference& ref) noexcept {

@@ -18,9 +18,13 @@ constexpr double kUnitTolerance = 1e-6;  // |‖n‖ − 1| and ‖RᵀR − I�
 
 bool finite3(const Vec3& v) noexcept { return v.allFinite(); }
 
-bool is_rotation(const Mat3& R) noexcept {
-  return R.allFinite() && (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff() <= kUnitTolerance &&
-         R.determinant() > 0.0;
+template <class Derived>
+double nan_of(const Eigen::MatrixBase<Derived>& v) noexcept {
+  return (v.array() - v.array()).sum();
+}
+
+bool is_rotation(const Mat3& R) noexcept {  // R is finite (checked before)
+  return (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff() <= kUnitTolerance && R.determinant() > 0.0;
 }
 
 Vec3 leg_vec(const JointVector& v, int leg) noexcept { return v.segment<3>(3 * leg); }
@@ -97,14 +101,14 @@ ControlInput WholeBodyController::standing_input() const noexcept {
 }
 
 bool WholeBodyController::check_input(const ControlInput& in) const noexcept {
-  if (!finite3(in.base_pos_W) || !is_rotation(in.R_WB) || !finite3(in.base_vel_W) || !finite3(in.omega_W) ||
-      !in.q.allFinite() || !in.qd.allFinite() || !finite3(in.walk_direction_W))
-    return false;
+  // One accumulated x − x over every value (0 when all are finite, NaN otherwise): no branch per value.
   const CentroidalReference& d = in.desired;
-  if (!finite3(d.com_W) || !finite3(d.com_vel_W) || !finite3(d.com_acc_W) || !is_rotation(d.R_WB) ||
-      !finite3(d.omega_W) || !finite3(d.omega_dot_W) || !in.q_swing_ref.allFinite() || !in.qd_swing_ref.allFinite() ||
-      !in.qdd_swing_ref.allFinite())
-    return false;
+  const double poison = nan_of(in.base_pos_W) + nan_of(in.R_WB) + nan_of(in.base_vel_W) + nan_of(in.omega_W) +
+                        nan_of(in.q) + nan_of(in.qd) + nan_of(in.walk_direction_W) + nan_of(d.com_W) +
+                        nan_of(d.com_vel_W) + nan_of(d.com_acc_W) + nan_of(d.R_WB) + nan_of(d.omega_W) +
+                        nan_of(d.omega_dot_W) + nan_of(in.q_swing_ref) + nan_of(in.qd_swing_ref) +
+                        nan_of(in.qdd_swing_ref);
+  if (!(poison == 0.0) || !is_rotation(in.R_WB) || !is_rotation(d.R_WB)) return false;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::size_t u = static_cast<std::size_t>(leg);
     if (!in.stance[u]) continue;

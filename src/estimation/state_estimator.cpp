@@ -3,6 +3,7 @@
 #include "steepwalk/estimation/state_estimator.hpp"
 
 #include <steepwalk/base/contract.hpp>
+#include <steepwalk/model/rotation.hpp>
 
 #include <Eigen/LU>
 
@@ -32,17 +33,25 @@ Vec3 horizontal_heading(const Mat3& R_WB) noexcept {
 
 }  // namespace
 
+namespace {
+// x − x is 0 for every finite x and NaN for ±∞ and NaN, and a NaN in a sum stays: one accumulated sum tells whether
+// every value was finite, without a branch per value.
+template <class Derived>
+double poison(const Eigen::MatrixBase<Derived>& v) noexcept {
+  return (v.array() - v.array()).sum();
+}
+double poison(double x) noexcept { return x - x; }
+}  // namespace
+
 bool StateEstimator::state_is_finite(const EstimatorState& st, const Filter& f) noexcept {
-  bool ok = st.base_pos_W.allFinite() && st.base_vel_W.allFinite() && st.R_WB.allFinite() && st.omega_W.allFinite() &&
-            st.com_W.allFinite() && st.com_vel_W.allFinite() && st.heading_W.allFinite() &&
-            std::isfinite(st.distance_walked_m) && std::isfinite(st.time_s) && f.com_B.allFinite() &&
-            f.start_pos_W.allFinite();
+  double acc = poison(st.base_pos_W) + poison(st.base_vel_W) + poison(st.R_WB) + poison(st.omega_W) +
+               poison(st.com_W) + poison(st.com_vel_W) + poison(st.heading_W) + poison(st.distance_walked_m) +
+               poison(st.time_s) + poison(f.com_B) + poison(f.start_pos_W);
   for (std::size_t i = 0; i < kNumLegs; ++i) {
-    ok = ok && st.foot_force_W[i].allFinite() && std::isfinite(st.normal_force_N[i]) && st.foot_pos_W[i].allFinite() &&
-         std::isfinite(st.foot_slip_speed[i]) && f.anchor_W[i].allFinite() && f.normal_W[i].allFinite() &&
-         f.slip_vel_W[i].allFinite();
+    acc += poison(st.foot_force_W[i]) + poison(st.normal_force_N[i]) + poison(st.foot_pos_W[i]) +
+           poison(st.foot_slip_speed[i]) + poison(f.anchor_W[i]) + poison(f.normal_W[i]) + poison(f.slip_vel_W[i]);
   }
-  return ok;
+  return acc == 0.0;
 }
 
 void EstimatorConfig::validate() const {
@@ -269,8 +278,8 @@ void StateEstimator::update(const SensorFrame& s, const std::array<Vec3, kNumLeg
     if (stance[i] && st.stance[i]) {
       // A stance foot's centre only rolls in W: the anchor plus the rolling since the latch, r (e(R_l R_l,0ᵀ) × n);
       // p_B = centre − R p_foot.
-      const Eigen::AngleAxisd aa(Mat3(lower_R_W[i] * f.lower_R_W[i].transpose()));
-      centre_W[i] = f.anchor_W[i] + r * (aa.angle() * aa.axis()).cross(f.normal_W[i]);
+      const Vec3 roll = model::rotation_vector(lower_R_W[i] * f.lower_R_W[i].transpose());
+      centre_W[i] = f.anchor_W[i] + r * roll.cross(f.normal_W[i]);
       p_kept += centre_W[i] - foot_rel_W[i];
       ++n_kept;
     }

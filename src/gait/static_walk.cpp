@@ -85,30 +85,15 @@ void GaitConfig::validate() const {
   base::require_in(who, "height_m", height_m, Range::open_closed(0.0, 2.0));
 }
 
-namespace {
-// The 3-foot check needs feasibility, not the controller's trade-off: a force-norm regulariser with a tiny weight
-// makes the least-squares residual ≈ 0 whenever the wrench can be produced.
-control::GrfSettings check_settings(const control::ControllerConfig& cc) noexcept {
-  control::GrfSettings s = control::GrfSettings::from(cc);
-  s.regularization = control::Regularization::kForceNorm;
-  s.alpha = 1e-6;
-  s.torque_limit_constraints = false;
-  return s;
-}
-}  // namespace
-
 StaticWalk::StaticWalk(const control::ControllerConfig& cc, const GaitConfig& gc, const model::HyqModel& m)
     : cc_(cc),
       gc_(gc),
       model_(m),
       mass_(m.total_mass()),
       f_max_default_(cc.f_max_mass_multiple * m.total_mass()),
-      check_qp_(check_settings(cc)) {}
+      planner_(cc, gc, m) {}
 
-Vec3 StaticWalk::contact_point_W(const GaitInput& in, int leg) const noexcept {
-  const std::size_t u = static_cast<std::size_t>(leg);
-  return in.foot_pos_W[u] - model_.foot_radius() * unit_or_z(in.normal_W[u]);
-}
+Vec3 StaticWalk::contact_point_W(const GaitInput& in, int leg) const noexcept { return planner_.contact_point_W(in, leg); }
 
 void StaticWalk::reset(const GaitInput& in) noexcept {
   if (!input_usable(in)) {
@@ -140,6 +125,8 @@ void StaticWalk::reset(const GaitInput& in) noexcept {
   com_spline_start_s_ = in.time_s;
   com_target_W_ = in.com_W;
   region_ = SupportRegion{};
+  planner_.cancel();
+  height_search_.cancel();
   stance_ = {true, true, true, true};
   f_min_.fill(cc_.f_min_N);
   f_max_.fill(f_max_default_);
@@ -174,131 +161,89 @@ bool StaticWalk::resume() noexcept {
 }
 
 bool StaticWalk::forces_exist(const GaitInput& in, Leg swing_leg, const Vec3& com_W) noexcept {
-  int c = 0;
-  for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    if (leg == static_cast<int>(swing_leg)) continue;
-    control::GrfContact& k = check_scene_.contacts[static_cast<std::size_t>(c++)];
-    k.p_com_W = contact_point_W(in, leg) - com_W;
-    k.normal_W = unit_or_z(in.normal_W[static_cast<std::size_t>(leg)]);
-    k.mu = in.mu;
-    k.f_min_N = cc_.f_min_N;
-    k.f_max_N = f_max_default_;
-  }
-  check_scene_.num_contacts = c;
-  check_scene_.walk_direction_W = heading_W_;
-  check_scene_.b.setZero();
-  check_scene_.b[2] = mass_ * model::kStandardGravity;  // static: b = m(ẍ^d − g) with ẍ^d = 0, no moment
-  const control::GrfResult& r = check_qp_.solve(check_scene_, false);
   ++counters_.target_checks;
-  return r.certified && r.wrench_residual <= gc_.target_check_residual * mass_ * model::kStandardGravity;
+  return planner_.forces_exist(in, swing_leg, com_W, heading_W_);
+}
+
+void StaticWalk::use_plan(const StepPlan& plan) noexcept {
+  counters_.target_checks += plan.target_checks;
+  counters_.target_moves += plan.target_moves;
+  if (plan.region_failed) ++counters_.region_failures;
+  region_ = plan.region;
+}
+
+void StaticWalk::count_height(HeightSearch::Outcome outcome) noexcept {
+  if (outcome == HeightSearch::Outcome::kLowered) ++counters_.height_limits;
+  if (outcome == HeightSearch::Outcome::kFailed) ++counters_.reach_failures;
 }
 
 Vec3 StaticWalk::plan_com_target(const GaitInput& in, Leg swing_leg) noexcept {
-  std::array<RegionContact, 3> contacts{};
-  Vec2 feet_mean = Vec2::Zero();
-  int c = 0;
-  for (int leg = 0; leg < model::kNumLegs; ++leg) {
-    if (leg == static_cast<int>(swing_leg)) continue;
-    RegionContact& k = contacts[static_cast<std::size_t>(c++)];
-    k.p_W = contact_point_W(in, leg);
-    k.normal_W = unit_or_z(in.normal_W[static_cast<std::size_t>(leg)]);
-    k.mu = in.mu;
-    k.f_min_N = cc_.f_min_N;
-    k.f_max_N = f_max_default_;
-    feet_mean += k.p_W.head<2>() / 3.0;
-  }
-  RegionSettings rs;
-  rs.pyramid = cc_.friction_pyramid;
-  rs.walk_direction_W = heading_W_;
-  rs.area_tolerance_m2 = gc_.region_area_tolerance_m2;
-  rs.max_vertices = gc_.region_max_vertices;
   const double z = com_spline_.position(in.time_s - com_spline_start_s_).z();
-
-  Vec2 target = feet_mean;
-  Vec2 centre = feet_mean;
-  if (!compute_support_region(contacts, mass_, rs, region_) || region_.num_vertices < 3) {
-    ++counters_.region_failures;
-  } else {
-    // Fig. 10 / Sec. 3.1: d from the midpoint of the largest edge of the support triangle P_xy T (the three
-    // contact points projected on the horizontal plane), along that edge's inward normal (docs/gait.md).
-    int best = 0;
-    double best_len = -1.0;
-    for (int i = 0; i < 3; ++i) {
-      const double len =
-          (contacts[static_cast<std::size_t>((i + 1) % 3)].p_W - contacts[static_cast<std::size_t>(i)].p_W)
-              .head<2>()
-              .norm();
-      if (len > best_len) {
-        best_len = len;
-        best = i;
-      }
-    }
-    const Vec2 a = contacts[static_cast<std::size_t>(best)].p_W.head<2>();
-    const Vec2 b = contacts[static_cast<std::size_t>((best + 1) % 3)].p_W.head<2>();
-    const Vec2 opposite = contacts[static_cast<std::size_t>((best + 2) % 3)].p_W.head<2>();
-    const Vec2 e = (b - a) / std::max(best_len, 1e-12);
-    Vec2 inward(-e.y(), e.x());
-    if (inward.dot(opposite - a) < 0.0) inward = -inward;
-    target = 0.5 * (a + b) + gc_.stability_margin_m * inward;
-    centre = region_.centroid();
-    // A narrow region: walk the target towards the centroid until it is region_margin_m inside (or at it).
-    for (int k = 0; k < 40 && region_.inside_margin(target) < gc_.region_margin_m; ++k)
-      target += 0.25 * (centre - target);
-  }
-  // Before unloading: the 3-foot GRF QP must hold the weight at the target; otherwise move it (and count it).
-  for (int k = 0; k <= gc_.target_max_moves; ++k) {
-    if (forces_exist(in, swing_leg, Vec3(target.x(), target.y(), z))) break;
-    if (k == gc_.target_max_moves) break;
-    ++counters_.target_moves;
-    target += gc_.target_move_fraction * (centre - target);
-  }
-  return Vec3(target.x(), target.y(), z);
+  planner_.begin(in, swing_leg, z, heading_W_, R_des_);
+  planner_.finish();
+  use_plan(planner_.plan());
+  const Vec3 target = planner_.plan().com_target_W;
+  planner_.cancel();
+  return target;
 }
 
 double StaticWalk::reach_limited_height(const GaitInput& in, const Vec2& com_xy, double z_max, int skip_leg) noexcept {
-  if (!(gc_.reach_margin_m > 0.0)) return z_max;
-  // The controller's Sec. 3.1 stance reference: p_B = R_dᵀ(p_W − x_com^d) + Bx_com, Bx_com = R_WBᵀ(com − base).
-  const Vec3 com_offset_B = in.R_WB.transpose() * (in.com_W - in.base_pos_W);
-  const auto keeps_margin = [&](double z) noexcept {
-    const Vec3 com(com_xy.x(), com_xy.y(), z);
-    for (int leg = 0; leg < model::kNumLegs; ++leg) {
-      if (leg == skip_leg) continue;
-      const Leg l = static_cast<Leg>(leg);
-      const Vec3 foot_B = R_des_.transpose() * (in.foot_pos_W[static_cast<std::size_t>(leg)] - com) + com_offset_B;
-      const Vec3 d = foot_B - model_.hip_position(l);
-      const double len = d.norm();
-      if (!(len > 1e-6)) return false;
-      const Vec3 u = d / len;
-      for (const double s : {1.0, -1.0}) {
-        Vec3 q = leg_vec(in.q, leg);
-        if (model_.inverse_kinematics(l, foot_B + s * gc_.reach_margin_m * u, q) != model::HyqModel::IkStatus::kOk)
-          return false;
-      }
-    }
-    return true;
-  };
-  constexpr double kStep_m = 0.005;
-  constexpr int kSteps = 50;  // 0.25 m
-  for (int k = 0; k <= kSteps; ++k) {
-    const double z = z_max - kStep_m * k;
-    if (keeps_margin(z)) {
-      if (k > 0) ++counters_.height_limits;
-      return z;
-    }
+  HeightSearch search;
+  search.begin(model_, in, R_des_, com_xy, z_max, skip_leg, gc_.reach_margin_m);
+  search.advance(HeightSearch::kSteps + 1);
+  count_height(search.outcome());
+  return search.height();
+}
+
+// SW-GAIT-022: the step a walk would start next, and the CoM height it would start from, while the walk stands or
+// ends a load (the stance feet are where they will be at the step's start); false when no step can come next.
+bool StaticWalk::next_step(const GaitInput& in, Leg& leg, double& z) const noexcept {
+  if (halt_ || no_ground_ || leg_held_ || height_search_.active()) return false;
+  int index = sequence_index_;
+  if (phase_ == Phase::kLoad) {
+    if (!walking_ || in.time_s - phase_start_s_ < load_duration_s_ - kPlanLead_s) return false;
+    if (swing_done_) index = (index + 1) % model::kNumLegs;
+  } else if (phase_ != Phase::kStand) {
+    return false;
   }
-  ++counters_.reach_failures;
-  return z_max;
+  leg = gc_.gait_sequence[static_cast<std::size_t>(index)];
+  z = com_spline_.position(com_spline_.duration()).z();  // where the CoM spline comes to rest
+  return true;
+}
+
+void StaticWalk::plan_ahead(const GaitInput& in) noexcept {
+  if (!initialized_ || !input_usable(in)) return;
+  Leg leg = Leg::kLF;
+  double z = 0.0;
+  if (!next_step(in, leg, z)) return;
+  // A finished plan is checked against the inputs every 16th tick (a standing robot's feet do not move; the step's
+  // start checks it again in any case).
+  if (planner_.done() && (++plan_check_ticks_ & 15U) != 0U) return;
+  if (!planner_.matches(in, leg, z, heading_W_)) planner_.begin(in, leg, z, heading_W_, R_des_);
+  (void)planner_.step();  // one unit (an LP, a QP check or 4 heights) per tick
 }
 
 void StaticWalk::start_step(const GaitInput& in) noexcept {
-  leg_ = static_cast<int>(gc_.gait_sequence[static_cast<std::size_t>(sequence_index_)]);
+  const Leg leg = gc_.gait_sequence[static_cast<std::size_t>(sequence_index_)];
+  leg_ = static_cast<int>(leg);
   const double t = in.time_s;
   Vec3 p, v, a;
   com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
-  com_target_W_ = plan_com_target(in, static_cast<Leg>(leg_));
-  // Moving the CoM over the next support triangle stretches the legs it moves away from (uphill: the hind ones):
-  // lower it if a stance leg (all four: the swing leg still carries load until the unload) would lose its margin.
-  com_target_W_.z() = reach_limited_height(in, com_target_W_.head<2>(), p.z(), -1);
+  height_search_.cancel();  // a stand's recentring still searching is overtaken by the step
+  if (planner_.done() && planner_.matches(in, leg, p.z(), heading_W_)) {
+    ++counters_.plans_ahead;
+  } else {
+    // Sec. 3.1 target, then (moving the CoM over the next support triangle stretches the legs it moves away from,
+    // uphill the hind ones) the height at which every stance leg keeps its margin: the same work as a plan ahead.
+    planner_.begin(in, leg, p.z(), heading_W_, R_des_);
+    planner_.finish();
+    ++counters_.synchronous_plans;
+  }
+  const StepPlan& plan = planner_.plan();
+  use_plan(plan);
+  count_height(plan.height_outcome);
+  com_target_W_ = Vec3(plan.com_target_W.x(), plan.com_target_W.y(), plan.height);
+  planner_.cancel();
   // Sec. 3.1: minimum-jerk spline from the current desired CoM (continuous reference) to the target.
   com_spline_.set(p, v, a, com_target_W_, Vec3::Zero(), Vec3::Zero(), gc_.t_move_com_s);
   com_spline_start_s_ = t;
@@ -414,42 +359,65 @@ void StaticWalk::start_load(const GaitInput& in, double f_max_start) noexcept {
   qd_swing_ref_.segment<3>(3 * leg_).setZero();
   qdd_swing_ref_.segment<3>(3 * leg_).setZero();
   const double t = in.time_s;
+  phase_ = Phase::kLoad;
+  phase_start_s_ = t;
   if (gc_.height_correction) {
     // Eq. 12 (Sec. 3.4) moved to the CoM: the controller owns the stance references, so instead of lengthening
     // the loading leg we spline the desired CoM height to h_d above the mean foot-centre height (docs/gait.md).
     double z_feet = 0.0;
     for (const Vec3& p : in.foot_pos_W) z_feet += p.z() / model::kNumLegs;
-    Vec3 p, v, a;
-    com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
     // h_d is measured at the CoM along gravity (eq. 12); on a slope under a level base it is capped so that every
     // stance leg keeps its reach margin (the hind legs uphill would otherwise end at the edge of their workspace).
-    const Vec3 target(p.x(), p.y(), reach_limited_height(in, p.head<2>(), z_feet + gc_.height_m, -1));
-    com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), load_duration_s_);
-    com_spline_start_s_ = t;
+    begin_height_search(in, com_spline_.position(t - com_spline_start_s_).head<2>(), z_feet + gc_.height_m);
   }
-  phase_ = Phase::kLoad;
-  phase_start_s_ = t;
+}
+
+// SW-GAIT-022: the height search of a load or a stand starts in the phase's first tick and, when it needs more than
+// StepPlanner::kUnitHeights heights, goes on over the next ticks (the reference holds its course meanwhile); the
+// spline to the found height then ends when the phase's own spline would have (t_load, t_mcom after its start).
+void StaticWalk::begin_height_search(const GaitInput& in, const Vec2& com_xy, double z_max) noexcept {
+  height_search_.begin(model_, in, R_des_, com_xy, z_max, -1, gc_.reach_margin_m);
+  advance_height_search(in.time_s);
+  if (height_search_.active()) ++counters_.deferred_heights;
+}
+
+void StaticWalk::advance_height_search(double t) noexcept {
+  if (!height_search_.active() || !height_search_.advance(StepPlanner::kUnitHeights)) return;
+  count_height(height_search_.outcome());
+  const double duration = phase_ == Phase::kLoad ? load_duration_s_ : gc_.t_move_com_s;
+  Vec3 p, v, a;
+  com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
+  Vec3 target = p;
+  target.z() = height_search_.height();
+  if (phase_ == Phase::kStand) {
+    target.head<2>() = com_target_W_.head<2>();  // the feet's centroid (enter_stand)
+    com_target_W_ = target;
+  }
+  com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), duration - (t - phase_start_s_));
+  com_spline_start_s_ = t;
+  height_search_.cancel();
 }
 
 void StaticWalk::enter_stand(const GaitInput& in) noexcept {
   const double t = in.time_s;
+  phase_ = Phase::kStand;
+  phase_start_s_ = t;
+  if (!leg_held_) leg_ = -1;
   Vec3 p, v, a;
   com_spline_.evaluate(t - com_spline_start_s_, p, v, a);
-  Vec3 target = p;
   const bool all_stance = stance_[0] && stance_[1] && stance_[2] && stance_[3];
   if (gc_.stand_recenter && all_stance) {
     Vec2 mean = Vec2::Zero();
     for (int leg = 0; leg < model::kNumLegs; ++leg) mean += contact_point_W(in, leg).head<2>() / model::kNumLegs;
-    target.head<2>() = mean;
-    target.z() = reach_limited_height(in, target.head<2>(), p.z(), -1);  // every stance leg keeps its margin
+    // Over the feet's centroid, at the height at which every stance leg keeps its margin; from the current desired
+    // state (it may be moving, e.g. a halted move-CoM) to rest there (advance_height_search sets the spline).
+    com_target_W_ = Vec3(mean.x(), mean.y(), p.z());
+    begin_height_search(in, mean, p.z());
+    return;
   }
-  // From the current desired state (it may be moving, e.g. a halted move-CoM) to rest at the target.
-  com_spline_.set(p, v, a, target, Vec3::Zero(), Vec3::Zero(), gc_.t_move_com_s);
+  com_spline_.set(p, v, a, p, Vec3::Zero(), Vec3::Zero(), gc_.t_move_com_s);  // to rest where it is
   com_spline_start_s_ = t;
-  com_target_W_ = target;
-  phase_ = Phase::kStand;
-  phase_start_s_ = t;
-  if (!leg_held_) leg_ = -1;
+  com_target_W_ = p;
 }
 
 bool StaticWalk::input_usable(const GaitInput& in) noexcept {
@@ -472,6 +440,7 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
     return;
   }
   if (!initialized_) reset(in);
+  advance_height_search(in.time_s);
   last_com_W_ = in.com_W;
   if (walking_) travelled_ = (in.com_W - walk_origin_W_).dot(heading_W_);
   const double t = in.time_s;

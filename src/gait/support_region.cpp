@@ -13,10 +13,10 @@
 namespace steepwalk::gait {
 namespace {
 
-constexpr int kGenerators = 4;                  // edges of one friction pyramid
-constexpr int kLambda = 3 * kGenerators;        // 12
-constexpr int kStructural = kLambda + 3 + 3;    // λ, f_max slacks, f_min slacks
-constexpr int kRows = 4 + 3 + 3;                // force (3), vertical moment (1), f_max (3), f_min (3)
+constexpr int kGenerators = detail::kRegionGenerators;
+constexpr int kLambda = detail::kRegionLambda;
+constexpr int kStructural = detail::kRegionStructural;
+constexpr int kRows = detail::kRegionRows;
 constexpr int kCols = kStructural + kRows + 1;  // + artificials + right-hand side
 constexpr int kRhs = kCols - 1;
 constexpr double kPivotTolerance = 1e-10;
@@ -125,14 +125,7 @@ class Simplex {
 
 double cross2(const Vec2& a, const Vec2& b) noexcept { return a.x() * b.y() - a.y() * b.x(); }
 
-struct LpData {
-  Eigen::Matrix<double, kRows, kStructural> A;
-  Eigen::Matrix<double, kRows, 1> b;
-  Eigen::Matrix<double, 2, kLambda> C;  // c − p̄ = C λ (scaled forces)
-  std::array<std::array<Vec3, kGenerators>, 3> g;
-  Vec2 p_mean = Vec2::Zero();
-  double weight = 0.0;  // m·9.81
-};
+using LpData = detail::RegionLp;
 
 void build_lp(const std::array<RegionContact, 3>& contacts, double mass_kg, const RegionSettings& s,
               LpData& lp) noexcept {
@@ -235,94 +228,112 @@ LpStatus solve_region_lp(const std::array<RegionContact, 3>& contacts, double ma
   return solve_lp(lp, d, c, forces_W);
 }
 
-bool compute_support_region(const std::array<RegionContact, 3>& contacts, double mass_kg,
-                            const RegionSettings& settings, SupportRegion& region) noexcept {
-  region = SupportRegion{};
-  LpData lp;
-  build_lp(contacts, mass_kg, settings, lp);
-  const int max_v = std::clamp(settings.max_vertices, 3, kMaxRegionVertices);
+void RegionProjection::begin(const std::array<RegionContact, 3>& contacts, double mass_kg,
+                             const RegionSettings& settings) noexcept {
+  region_ = SupportRegion{};
+  settings_ = settings;
+  build_lp(contacts, mass_kg, settings, lp_);
+  max_vertices_ = std::clamp(settings.max_vertices, 3, kMaxRegionVertices);
+  n_ = 0;
+  stage_ = Stage::kInitial;
+}
 
-  // Vertices in CCW order with the LP direction (unit) that found each; edge i joins vertex i and i + 1 and is
-  // "exact" once an LP along its normal found nothing beyond it.
-  std::array<Vec2, kMaxRegionVertices> dir{};
-  std::array<double, kMaxRegionVertices> support{};  // dirᵀ vertex: the supporting line's offset
-  std::array<bool, kMaxRegionVertices> exact{};
-  int n = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double a = 2.0 * std::numbers::pi * k / 3.0;
-    const Vec2 d(std::cos(a), std::sin(a));
+double RegionProjection::gap_of_edge(int i) const noexcept {
+  const std::size_t a = static_cast<std::size_t>(i);
+  const std::size_t b = static_cast<std::size_t>((i + 1) % n_);
+  const Vec2 e = region_.vertex[b] - region_.vertex[a];
+  if (exact_[a] || e.norm() < 1e-7) return 0.0;
+  // Corner of the outer polygon: the supporting lines at a and b meet at X.
+  const double det = cross2(dir_[a], dir_[b]);
+  if (det < 1e-12) return std::numeric_limits<double>::infinity();  // ≥ 180° between them: unknown, refine
+  const Vec2 X((support_[a] * dir_[b].y() - support_[b] * dir_[a].y()) / det,
+               (dir_[a].x() * support_[b] - dir_[b].x() * support_[a]) / det);
+  return std::max(0.0, 0.5 * cross2(X - region_.vertex[a], e));  // X lies right of the CCW edge
+}
+
+bool RegionProjection::step() noexcept {
+  if (stage_ == Stage::kInitial) {
+    // Three LPs 120° apart give the first (inner) triangle.
+    const double angle = 2.0 * std::numbers::pi * n_ / 3.0;
+    const Vec2 d(std::cos(angle), std::sin(angle));
     Vec2 c;
     std::array<Vec3, 3> f;
-    const LpStatus st = solve_lp(lp, d, c, f);
-    ++region.lp_solves;
-    region.last_lp_status = st;
-    if (st != LpStatus::kOptimal) return false;
-    region.vertex[static_cast<std::size_t>(n)] = c;
-    region.vertex_forces_W[static_cast<std::size_t>(n)] = f;
-    dir[static_cast<std::size_t>(n)] = d;
-    support[static_cast<std::size_t>(n)] = d.dot(c);
-    exact[static_cast<std::size_t>(n)] = false;
-    ++n;
+    const LpStatus st = solve_lp(lp_, d, c, f);
+    ++region_.lp_solves;
+    region_.last_lp_status = st;
+    if (st != LpStatus::kOptimal) {  // infeasible: no region (valid stays false)
+      stage_ = Stage::kDone;
+      return false;
+    }
+    const std::size_t k = static_cast<std::size_t>(n_);
+    region_.vertex[k] = c;
+    region_.vertex_forces_W[k] = f;
+    dir_[k] = d;
+    support_[k] = d.dot(c);
+    exact_[k] = false;
+    if (++n_ == 3) stage_ = Stage::kRefine;
+    return true;
   }
-
-  const auto gap_of_edge = [&](int i) -> double {
-    const std::size_t a = static_cast<std::size_t>(i);
-    const std::size_t b = static_cast<std::size_t>((i + 1) % n);
-    const Vec2 e = region.vertex[b] - region.vertex[a];
-    if (exact[a] || e.norm() < 1e-7) return 0.0;
-    // Corner of the outer polygon: the supporting lines at a and b meet at X.
-    const double det = cross2(dir[a], dir[b]);
-    if (det < 1e-12) return std::numeric_limits<double>::infinity();  // ≥ 180° between them: unknown, refine
-    const Vec2 X((support[a] * dir[b].y() - support[b] * dir[a].y()) / det,
-                 (dir[a].x() * support[b] - dir[b].x() * support[a]) / det);
-    return std::max(0.0, 0.5 * cross2(X - region.vertex[a], e));  // X lies right of the CCW edge
-  };
-
-  while (n < max_v) {
-    double total_gap = 0.0;
-    double worst = -1.0;
-    int worst_edge = -1;
-    for (int i = 0; i < n; ++i) {
-      const double g = gap_of_edge(i);
-      total_gap += g;
-      if (g > worst) {
-        worst = g;
-        worst_edge = i;
-      }
-    }
-    if (total_gap <= settings.area_tolerance_m2 || worst <= 0.0) break;
-    const std::size_t a = static_cast<std::size_t>(worst_edge);
-    const std::size_t b = static_cast<std::size_t>((worst_edge + 1) % n);
-    const Vec2 e = region.vertex[b] - region.vertex[a];
-    const Vec2 d = Vec2(e.y(), -e.x()).normalized();  // outward normal of a CCW edge
-    Vec2 c;
-    std::array<Vec3, 3> f;
-    const LpStatus st = solve_lp(lp, d, c, f);
-    ++region.lp_solves;
-    region.last_lp_status = st;
-    if (st != LpStatus::kOptimal) break;
-    if (d.dot(c) <= d.dot(region.vertex[a]) + 1e-7) {
-      exact[a] = true;  // the edge lies on the boundary
-      continue;
-    }
-    // Insert the new vertex after a.
-    for (int i = n; i > worst_edge + 1; --i) {
-      const std::size_t u = static_cast<std::size_t>(i);
-      region.vertex[u] = region.vertex[u - 1];
-      region.vertex_forces_W[u] = region.vertex_forces_W[u - 1];
-      dir[u] = dir[u - 1];
-      support[u] = support[u - 1];
-      exact[u] = exact[u - 1];
-    }
-    const std::size_t k = static_cast<std::size_t>(worst_edge + 1);
-    region.vertex[k] = c;
-    region.vertex_forces_W[k] = f;
-    dir[k] = d;
-    support[k] = d.dot(c);
-    exact[k] = false;
-    exact[a] = false;
-    ++n;
+  if (stage_ != Stage::kRefine) return false;
+  // Refinement: one LP along the outward normal of the edge with the largest gap to the outer polygon.
+  if (n_ >= max_vertices_) {
+    finish();
+    return false;
   }
+  double total_gap = 0.0;
+  double worst = -1.0;
+  int worst_edge = -1;
+  for (int i = 0; i < n_; ++i) {
+    const double g = gap_of_edge(i);
+    total_gap += g;
+    if (g > worst) {
+      worst = g;
+      worst_edge = i;
+    }
+  }
+  if (total_gap <= settings_.area_tolerance_m2 || worst <= 0.0) {
+    finish();
+    return false;
+  }
+  const std::size_t a = static_cast<std::size_t>(worst_edge);
+  const std::size_t b = static_cast<std::size_t>((worst_edge + 1) % n_);
+  const Vec2 e = region_.vertex[b] - region_.vertex[a];
+  const Vec2 d = Vec2(e.y(), -e.x()).normalized();  // outward normal of a CCW edge
+  Vec2 c;
+  std::array<Vec3, 3> f;
+  const LpStatus st = solve_lp(lp_, d, c, f);
+  ++region_.lp_solves;
+  region_.last_lp_status = st;
+  if (st != LpStatus::kOptimal) {
+    finish();
+    return false;
+  }
+  if (d.dot(c) <= d.dot(region_.vertex[a]) + 1e-7) {
+    exact_[a] = true;  // the edge lies on the boundary
+    return true;
+  }
+  // Insert the new vertex after a.
+  for (int i = n_; i > worst_edge + 1; --i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    region_.vertex[u] = region_.vertex[u - 1];
+    region_.vertex_forces_W[u] = region_.vertex_forces_W[u - 1];
+    dir_[u] = dir_[u - 1];
+    support_[u] = support_[u - 1];
+    exact_[u] = exact_[u - 1];
+  }
+  const std::size_t k = static_cast<std::size_t>(worst_edge + 1);
+  region_.vertex[k] = c;
+  region_.vertex_forces_W[k] = f;
+  dir_[k] = d;
+  support_[k] = d.dot(c);
+  exact_[k] = false;
+  exact_[a] = false;
+  ++n_;
+  return true;
+}
+
+void RegionProjection::finish() noexcept {
+  int n = n_;
   double gap = 0.0;
   for (int i = 0; i < n; ++i) {
     const double g = gap_of_edge(i);
@@ -331,9 +342,9 @@ bool compute_support_region(const std::array<RegionContact, 3>& contacts, double
   // Drop repeated and collinear vertices (an LP along an exact edge's normal may return a point inside the edge),
   // so that every edge of the result is a true edge of the polygon.
   for (int i = 0; n > 3 && i < n;) {
-    const Vec2& prev = region.vertex[static_cast<std::size_t>((i + n - 1) % n)];
-    const Vec2& cur = region.vertex[static_cast<std::size_t>(i)];
-    const Vec2& next = region.vertex[static_cast<std::size_t>((i + 1) % n)];
+    const Vec2& prev = region_.vertex[static_cast<std::size_t>((i + n - 1) % n)];
+    const Vec2& cur = region_.vertex[static_cast<std::size_t>(i)];
+    const Vec2& next = region_.vertex[static_cast<std::size_t>((i + 1) % n)];
     const Vec2 chord = next - prev;
     const double len = chord.norm();
     const bool redundant =
@@ -343,16 +354,26 @@ bool compute_support_region(const std::array<RegionContact, 3>& contacts, double
       continue;
     }
     for (int k = i; k + 1 < n; ++k) {
-      region.vertex[static_cast<std::size_t>(k)] = region.vertex[static_cast<std::size_t>(k + 1)];
-      region.vertex_forces_W[static_cast<std::size_t>(k)] = region.vertex_forces_W[static_cast<std::size_t>(k + 1)];
+      region_.vertex[static_cast<std::size_t>(k)] = region_.vertex[static_cast<std::size_t>(k + 1)];
+      region_.vertex_forces_W[static_cast<std::size_t>(k)] = region_.vertex_forces_W[static_cast<std::size_t>(k + 1)];
     }
     --n;
   }
-  region.num_vertices = n;
-  region.valid = true;
-  region.inner_area_m2 = polygon_area(region.vertex, n);
-  region.outer_area_m2 = region.inner_area_m2 + gap;
-  return true;
+  region_.num_vertices = n;
+  region_.valid = true;
+  region_.inner_area_m2 = polygon_area(region_.vertex, n);
+  region_.outer_area_m2 = region_.inner_area_m2 + gap;
+  stage_ = Stage::kDone;
+}
+
+bool compute_support_region(const std::array<RegionContact, 3>& contacts, double mass_kg,
+                            const RegionSettings& settings, SupportRegion& region) noexcept {
+  RegionProjection projection;
+  projection.begin(contacts, mass_kg, settings);
+  while (projection.step()) {
+  }
+  region = projection.region();
+  return region.valid;
 }
 
 }  // namespace steepwalk::gait

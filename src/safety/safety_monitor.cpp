@@ -18,21 +18,25 @@ namespace {
 // Timers sum dt of about 1e-3 s; a tolerance far below one tick keeps 100 × 0.001 from falling short of 0.1.
 constexpr double kTimeEpsilon_s = 1e-9;
 
+// x − x is 0 for a finite x and NaN otherwise, and a NaN stays in a sum: no branch per value (the frame is checked
+// on every tick).
 bool all_finite(const double* p, int n) noexcept {
   if (p == nullptr) return false;
-  for (int i = 0; i < n; ++i) {
-    if (!std::isfinite(p[i])) return false;
-  }
-  return true;
+  double acc = 0.0;
+  for (int i = 0; i < n; ++i) acc += p[i] - p[i];
+  return acc == 0.0;
 }
 
 // Any finite |p[i]| above bound (non-finite values are the non-finite check's).
 bool any_above(const double* p, int n, double bound) noexcept {
   if (p == nullptr) return false;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  bool above = false;
   for (int i = 0; i < n; ++i) {
-    if (std::isfinite(p[i]) && std::abs(p[i]) > bound) return true;
+    const double a = std::abs(p[i]);
+    above = above || (a > bound && a < kInf);  // false for NaN
   }
-  return false;
+  return above;
 }
 
 }  // namespace
@@ -76,7 +80,10 @@ void SafetyConfig::validate() const {
   base::require_in(who, "recover_ticks", recover_ticks, 1, 1000000);
 }
 
-SafetyMonitor::SafetyMonitor(const SafetyConfig& config, const model::HyqModel& model) : config_(config) {
+SafetyMonitor::SafetyMonitor(const SafetyConfig& config, const model::HyqModel& model)
+    : config_(config),
+      cos_max_attitude_(std::cos(config.max_roll_pitch_rad)),
+      sin_max_attitude_(std::sin(config.max_roll_pitch_rad)) {
   for (const model::Leg leg : model::kAllLegs) {
     const model::Vec3 lo = model.joint_lower(leg);
     const model::Vec3 hi = model.joint_upper(leg);
@@ -138,12 +145,11 @@ std::uint32_t SafetyMonitor::check_frame(const SafetyInput& in, double& dt) noex
                any_above(in.gyro_B, 3, config_.max_gyro_rad_s) || any_above(in.acc_B, 3, config_.max_acc_m_s2);
   if (in.q != nullptr) {
     // Beyond the hard stops by this much the encoder, not the joint, is wrong.
+    const double slack = config_.joint_sensor_slack_rad;
     for (std::size_t i = 0; i < static_cast<std::size_t>(kNumJoints); ++i) {
-      const double q = in.q[i];
-      if (std::isfinite(q) &&
-          (q < q_lower_[i] - config_.joint_sensor_slack_rad || q > q_upper_[i] + config_.joint_sensor_slack_rad)) {
-        range = true;
-      }
+      const double q = in.q[i];  // a NaN compares false; ±inf is the non-finite check's
+      range = range || (std::abs(q) < std::numeric_limits<double>::infinity() &&
+                        (q < q_lower_[i] - slack || q > q_upper_[i] + slack));
     }
   }
   if (all_finite(in.quat_wxyz, 4)) {
@@ -205,9 +211,13 @@ void SafetyMonitor::check_latching(const SafetyInput& in, bool usable) noexcept 
   const double* qw = in.quat_wxyz;
   const double n = std::sqrt(qw[0] * qw[0] + qw[1] * qw[1] + qw[2] * qw[2] + qw[3] * qw[3]);
   const double w = qw[0] / n, x = qw[1] / n, y = qw[2] / n, z = qw[3] / n;
-  const double roll = std::atan2(2.0 * (w * x + y * z), 1.0 - 2.0 * (x * x + y * y));
-  const double pitch = std::asin(std::clamp(2.0 * (w * y - z * x), -1.0, 1.0));
-  attitude_beyond_ = std::abs(roll) > config_.max_roll_pitch_rad || std::abs(pitch) > config_.max_roll_pitch_rad;
+  // roll = atan2(a, b), sin(pitch) = c. With the bound m in (0, π/2) (validated): |roll| > m ⇔ cos(roll) < cos m
+  // ⇔ b < 0 or b² < cos²m (a² + b²); |pitch| > m ⇔ |c| > sin m. No trigonometric call in the tick.
+  const double a = 2.0 * (w * x + y * z);
+  const double b = 1.0 - 2.0 * (x * x + y * y);
+  const double c = std::clamp(2.0 * (w * y - z * x), -1.0, 1.0);
+  const bool roll_beyond = b < 0.0 || b * b < cos_max_attitude_ * cos_max_attitude_ * (a * a + b * b);
+  attitude_beyond_ = roll_beyond || std::abs(c) > sin_max_attitude_;
   if (attitude_beyond_) latch(SW_FAULT_ATTITUDE);
 }
 

@@ -243,7 +243,8 @@ struct TickSteps {
         d.walk_active_ = false;
       }
     }
-    d.gait_.update(gait_input(m, d), d.in_);
+    d.gait_in_ = gait_input(m, d);
+    d.gait_.update(d.gait_in_, d.in_);
     if (d.walk_active_ && !d.gait_.walking() && d.gait_.phase() == gait::Phase::kStand && !d.gait_.halted())
       d.walk_active_ = false;
     d.phase_ = static_cast<Phase>(d.gait_.phase());
@@ -331,12 +332,16 @@ struct TickSteps {
     }
     for (int i = 0; i < 6; ++i) t.wrench_des[static_cast<std::size_t>(i)] = o.wrench_desired[i];
     t.wrench_residual = o.wrench_residual;
-    const Mat3& R = e.R_WB;
-    t.base_rpy_rad = {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)),
-                      std::atan2(R(1, 0), R(0, 0))};
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) t.R_WB[static_cast<std::size_t>(3 * r + c)] = e.R_WB(r, c);
     t.time_s = e.time_s;
   }
 };
+
+std::array<double, 3> Telemetry::base_rpy_rad() const noexcept {
+  const auto R = [this](int r, int c) { return R_WB[static_cast<std::size_t>(3 * r + c)]; };
+  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+}
 
 Status step(const TickModel& m, const Sensors& s, TickData& d, Command& out) noexcept {
   out = Command{};
@@ -361,6 +366,9 @@ Status step(const TickModel& m, const Sensors& s, TickData& d, Command& out) noe
   // 4.–6. motion generation, whole-body control, command
   TickSteps::plan(m, dec.level, d);
   TickSteps::control(m, d);
+  // Background work (SW-GAIT-022): a unit of the next step's plan, in ticks whose GRF QP did not need the torque-row
+  // stage (the dearest ticks, ≈ 2.5× the median), so that no tick carries both.
+  if (!d.out_.qp_torque_rows_used) d.gait_.plan_ahead(d.gait_in_);
   return TickSteps::command(dec.faults, dec.level, d, out);
 }
 

@@ -55,6 +55,7 @@ struct Rig {
   void tick() {
     const gait::GaitInput in = robot.input(t);
     walk.update(in, ctrl);
+    walk.plan_ahead(in);  // the tick module's background step
     if (events.empty() || events.back().phase != walk.phase() || events.back().leg != walk.swing_leg())
       events.push_back({t, walk.phase(), walk.swing_leg()});
     robot.apply(walk, ctrl);
@@ -616,6 +617,7 @@ BOOST_AUTO_TEST_CASE(update_allocates_nothing) {
   for (int k = 0; k < 12000; ++k) {
     const gait::GaitInput in = r.robot.input(r.t);
     r.walk.update(in, r.ctrl);
+    r.walk.plan_ahead(in);
     r.robot.apply(r.walk, r.ctrl);
     r.t += kDt;
   }
@@ -786,4 +788,174 @@ BOOST_AUTO_TEST_CASE(swing_target_is_step_length_from_below_the_hip_on_a_slope) 
   const Vec3 fwd(std::cos(theta), 0.0, std::sin(theta));
   const Vec3 hip_reading = p0 + ((hip - p0).dot(fwd) + r.gc.step_length_offset_m) * fwd;
   BOOST_TEST(hip_reading.x() - p1.x() > 0.1);
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// SW-GAIT-022: planning in bounded slices. The support region one LP per call gives the region of one call, bit for
+// bit; a plan in slices is the plan in one call; a walk starts each step with the plan it made while standing or
+// loading; a plan whose inputs moved is not used; a load's height search that needs more than its first tick ends
+// its spline when the load ends.
+
+BOOST_AUTO_TEST_CASE(region_projection_one_lp_per_step_is_the_whole_projection) {
+  Rig r;
+  const gait::GaitInput in = r.robot.input(0.0);
+  std::array<gait::RegionContact, 3> contacts{};
+  int c = 0;
+  for (int leg = 1; leg < 4; ++leg) {
+    gait::RegionContact& k = contacts[static_cast<std::size_t>(c++)];
+    k.p_W = in.foot_pos_W[static_cast<std::size_t>(leg)] - r.m.foot_radius() * Vec3::UnitZ();
+    k.mu = 0.5;
+    k.f_max_N = 1500.0;
+  }
+  gait::RegionSettings rs;
+  rs.area_tolerance_m2 = r.gc.region_area_tolerance_m2;
+  gait::SupportRegion whole;
+  BOOST_REQUIRE(gait::compute_support_region(contacts, r.m.total_mass(), rs, whole));
+  gait::RegionProjection p;
+  p.begin(contacts, r.m.total_mass(), rs);
+  BOOST_TEST(p.region().lp_solves == 0);
+  int calls = 0;
+  for (int last = 0; p.step(); ++calls) {
+    BOOST_TEST(p.region().lp_solves - last <= 1);  // at most one LP per call
+    last = p.region().lp_solves;
+  }
+  BOOST_TEST(p.done());
+  BOOST_TEST(calls >= 3);
+  const gait::SupportRegion& sliced = p.region();
+  BOOST_TEST(sliced.lp_solves == whole.lp_solves);
+  BOOST_REQUIRE(sliced.num_vertices == whole.num_vertices);
+  for (int i = 0; i < whole.num_vertices; ++i)
+    BOOST_TEST((sliced.vertex[static_cast<std::size_t>(i)] == whole.vertex[static_cast<std::size_t>(i)]));
+  BOOST_TEST(sliced.inner_area_m2 == whole.inner_area_m2);
+  BOOST_TEST(sliced.outer_area_m2 == whole.outer_area_m2);
+}
+
+BOOST_AUTO_TEST_CASE(step_plan_in_slices_is_the_plan_in_one_call) {
+  Rig r;
+  const gait::GaitInput in = r.robot.input(0.0);
+  gait::StepPlanner whole(r.cc, r.gc, r.m);
+  gait::StepPlanner sliced(r.cc, r.gc, r.m);
+  const double z = in.com_W.z();
+  whole.begin(in, Leg::kRH, z, Vec3::UnitX(), Eigen::Matrix3d::Identity());
+  whole.finish();
+  sliced.begin(in, Leg::kRH, z, Vec3::UnitX(), Eigen::Matrix3d::Identity());
+  int units = 0;
+  while (sliced.step()) {
+    ++units;
+    BOOST_REQUIRE(units < 200);
+  }
+  BOOST_TEST(whole.done());
+  BOOST_TEST(sliced.done());
+  const gait::StepPlan& a = whole.plan();
+  const gait::StepPlan& b = sliced.plan();
+  BOOST_TEST((a.com_target_W == b.com_target_W));
+  BOOST_TEST(a.height == b.height);
+  BOOST_TEST(a.target_checks == b.target_checks);
+  BOOST_TEST(a.region.num_vertices == b.region.num_vertices);
+  // A unit per LP and per check (and one per 4 heights): a plan spans many ticks.
+  BOOST_TEST(b.units == units + 1);
+  BOOST_TEST(b.units >= b.region.lp_solves + static_cast<int>(b.target_checks) + 1);
+  // It is the plan of StaticWalk's own (synchronous) entry points.
+  const Vec3 target = r.walk.plan_com_target(in, Leg::kRH);
+  BOOST_TEST((target == a.com_target_W));
+  BOOST_TEST(r.walk.reach_limited_height(in, target.head<2>(), z, -1) == a.height);
+  BOOST_TEST(sliced.matches(in, Leg::kRH, z, Vec3::UnitX()));
+  BOOST_TEST(!sliced.matches(in, Leg::kLF, z, Vec3::UnitX()));
+  BOOST_TEST(!sliced.matches(in, Leg::kRH, z + 1e-3, Vec3::UnitX()));
+  gait::GaitInput moved = in;
+  moved.foot_pos_W[0].x() += 0.008;  // LF, a stance foot of the RH step: within the 1 cm of sensor noise
+  BOOST_TEST(sliced.matches(moved, Leg::kRH, z, Vec3::UnitX()));
+  moved.foot_pos_W[0].x() += 0.004;  // 12 mm: moved
+  BOOST_TEST(!sliced.matches(moved, Leg::kRH, z, Vec3::UnitX()));
+  moved = in;
+  moved.foot_pos_W[3].x() += 0.05;  // RH itself: not part of the plan
+  BOOST_TEST(sliced.matches(moved, Leg::kRH, z, Vec3::UnitX()));
+}
+
+BOOST_AUTO_TEST_CASE(walk_starts_every_step_with_the_plan_made_ahead) {
+  Rig r;
+  r.run(0.5);  // standing: the first step is planned while the robot stands
+  r.walk.walk(10.0);
+  int starts = 0;
+  while (r.walk.counters().steps < 5 && r.t < 80.0) {
+    const gait::GaitInput in = r.robot.input(r.t);
+    const Phase before = r.walk.phase();
+    r.walk.update(in, r.ctrl);
+    r.walk.plan_ahead(in);
+    r.robot.apply(r.walk, r.ctrl);
+    r.t += kDt;
+    if (r.walk.phase() == Phase::kMoveCom && before != Phase::kMoveCom) {
+      ++starts;
+      // The target is the one a plan made in this very tick would give (from the CoM height of this tick: where the
+      // move-CoM spline starts).
+      gait::StepPlanner fresh(r.cc, r.gc, r.m);
+      fresh.begin(in, static_cast<Leg>(r.walk.swing_leg()), r.ctrl.desired.com_W.z(), r.walk.walk_direction_W(),
+                  Eigen::Matrix3d::Identity());
+      fresh.finish();
+      BOOST_TEST((fresh.plan().com_target_W.head<2>() == r.walk.com_target_W().head<2>()));
+      BOOST_TEST(fresh.plan().height == r.walk.com_target_W().z());
+    }
+  }
+  BOOST_TEST(r.walk.counters().steps == 5u);
+  BOOST_TEST(starts == 6);  // the sixth step has begun
+  BOOST_TEST(r.walk.counters().plans_ahead == 6u);
+  BOOST_TEST(r.walk.counters().synchronous_plans == 0u);
+}
+
+BOOST_AUTO_TEST_CASE(a_plan_whose_feet_moved_is_made_again_in_the_tick) {
+  Rig r;
+  r.run(0.5);  // the plan ahead is done
+  gait::GaitInput in = r.robot.input(r.t);
+  in.foot_pos_W[0].x() += 0.015;  // LF estimated 15 mm further (a stance foot of the first step, RH)
+  r.walk.walk(10.0);
+  r.walk.update(in, r.ctrl);
+  BOOST_REQUIRE(r.walk.phase() == Phase::kMoveCom);
+  BOOST_TEST(r.walk.counters().synchronous_plans == 1u);
+  BOOST_TEST(r.walk.counters().plans_ahead == 0u);
+  gait::StepPlanner fresh(r.cc, r.gc, r.m);
+  fresh.begin(in, Leg::kRH, in.com_W.z(), Vec3::UnitX(), Eigen::Matrix3d::Identity());
+  fresh.finish();
+  BOOST_TEST((fresh.plan().com_target_W.head<2>() == r.walk.com_target_W().head<2>()));
+}
+
+BOOST_AUTO_TEST_CASE(height_search_in_slices_and_a_deferred_load_height) {
+  Rig r;
+  const double k = std::tan(15.0 * std::numbers::pi / 180.0);
+  gait::GaitInput slope = r.robot.input(0.0);
+  double z_feet = 0.0;
+  for (Vec3& f : slope.foot_pos_W) {
+    f.z() += k * f.x();
+    z_feet += f.z() / 4.0;
+  }
+  const double z_hd = z_feet + r.gc.height_m;
+  const double whole = r.walk.reach_limited_height(slope, slope.com_W.head<2>(), z_hd, -1);
+  gait::HeightSearch s;
+  s.begin(r.m, slope, Eigen::Matrix3d::Identity(), slope.com_W.head<2>(), z_hd, -1, r.gc.reach_margin_m);
+  int calls = 0;
+  while (!s.advance(1)) ++calls;
+  BOOST_TEST(s.height() == whole);
+  BOOST_TEST((s.outcome() == gait::HeightSearch::Outcome::kLowered));
+  BOOST_TEST(s.heights_tried() == static_cast<int>(std::lround((z_hd - whole) / gait::HeightSearch::kStep_m)) + 1);
+  BOOST_TEST(calls + 1 == s.heights_tried());
+
+  // A walk whose load height needs more than one tick's 4 heights: the spline starts when the search ends and still
+  // comes to rest at the found height when the load ends (t_load after its start).
+  gait::GaitConfig gc;
+  gc.height_m = 0.6 + 0.1;  // h_d beyond the fake robot's reach with the margin: lowered by ≥ 5 steps
+  Rig q(gc);
+  q.walk.walk(10.0);
+  BOOST_REQUIRE(q.run_until(20.0, [&] { return q.walk.phase() == Phase::kLoad; }));
+  const double t_load = q.t - kDt;
+  const double z_start = q.ctrl.desired.com_W.z();
+  BOOST_TEST(q.walk.counters().deferred_heights == 1u);
+  double z_prev = z_start;
+  double max_jump = 0.0;
+  while (q.walk.phase() == Phase::kLoad) {
+    q.tick();
+    max_jump = std::max(max_jump, std::abs(q.ctrl.desired.com_W.z() - z_prev));
+    z_prev = q.ctrl.desired.com_W.z();
+  }
+  BOOST_TEST(std::abs(q.t - kDt - t_load - gc.t_load_s) < 1.5 * kDt);  // the load lasts t_load
+  BOOST_TEST(q.walk.counters().height_limits >= 1u);
+  BOOST_TEST(max_jump < 1e-3);  // continuous (≤ 1 mm per tick)
 }

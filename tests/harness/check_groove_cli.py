@@ -167,6 +167,30 @@ def check_report(exe, work, c, python):
         c.check(fig in text, f"{fig} present")
     for name in ("distance", "stance_slip", "no_fall", "feedback ratio", "real-time factor", "min cone margin"):
         c.check(name in text, f"table shows {name}")
+    # The header names the requirements of the criteria and shows the options as a table, not one raw JSON line.
+    for rid in ("SW-HARN-002", "SW-HARN-003", "SW-HARN-004", "SW-HARN-005", "SW-HARN-006"):
+        c.check(f"<td>{rid}</td>" in text, f"criteria table names {rid}")
+    c.check("<h2>Run options</h2>" in text and "<tr><th>terrain</th><td>" in text, "options table")
+    c.check("Options: {" not in text, "no raw JSON options line")
+    # The slowest sw_step: its tick, and how to tell the tick from the machine.
+    with open(os.path.join(out, "summary.json"), encoding="utf-8") as f:
+        tick = json.load(f)["qp"]["tick_time_us"]
+    c.check(isinstance(tick.get("max_tick"), int) and 0 <= tick["max_tick"] < tick["samples"],
+            f"summary names the slowest tick (max_tick {tick.get('max_tick')} of {tick.get('samples')})")
+    c.check(f"at tick {tick['max_tick']} " in text and "callgrind-walk --ticks-out" in text,
+            "report names the slowest tick and the command that counts it")
+    # With per-tick instruction counts beside the run, the report names the cause from that tick's count.
+    counts = [1000] * tick["samples"]
+    counts[tick["max_tick"]] = 1500
+    with open(os.path.join(out, "tick_instructions.txt"), "w", encoding="utf-8") as f:
+        f.write("\n".join(str(v) for v in counts) + "\n")
+    q = run([python, os.path.join(os.environ.get("STEEPWALK_SOURCE_DIR", "."), "scripts/report/make_report.py"), out])
+    with open(path, encoding="utf-8") as f:
+        text = f.read()
+    c.check(q.returncode == 0 and "That tick executed 1500 instructions, 1.50x the median tick's 1000" in text,
+            "report reads the slowest tick's instruction count")
+    expected = "the machine" if tick["max"] / tick["p50"] > 3.0 else "the tick:"
+    c.check(expected in text, f"report's verdict is {expected!r} (max/median wall {tick['max'] / tick['p50']:.2f})")
     # A broken output directory is reported, not a traceback.
     q = run([python, os.path.join(os.environ.get("STEEPWALK_SOURCE_DIR", "."), "scripts/report/make_report.py"),
              os.path.join(work, "does-not-exist")])

@@ -11,7 +11,7 @@ steepwalk_add_test(model_reference
 steepwalk_add_test(model_kinematics
   SOURCES model_kinematics_test.cpp
   LIBS steepwalk::model steepwalk_testing yaml-cpp
-  REQS SW-MODEL-001 SW-MODEL-002 SW-MODEL-003 SW-MODEL-004 SW-MODEL-012 SW-MODEL-020 SW-TICK-003
+  REQS SW-MODEL-001 SW-MODEL-002 SW-MODEL-003 SW-MODEL-004 SW-MODEL-012 SW-MODEL-020 SW-MODEL-030 SW-TICK-003
   LABELS model property
   ENV "RC_PARAMS=seed=20170101 max_success=2000")
 

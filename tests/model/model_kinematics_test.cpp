@@ -10,9 +10,11 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "model_test_support.hpp"
+#include <steepwalk/model/rotation.hpp>
 #include "property.hpp"
 
 namespace sm = steepwalk::model;
@@ -337,4 +339,41 @@ BOOST_AUTO_TEST_CASE(rpy_follows_the_urdf_fixed_axis_convention) {
                          Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
                             .toRotationMatrix();
   BOOST_TEST((sm::rotation_from_rpy(rpy) - expected).cwiseAbs().maxCoeff() <= 1e-15);
+}
+
+// SW-MODEL-030: the log map agrees with Eigen's AngleAxis (through the quaternion) at every angle: the series
+// below 0.05 rad, atan2 of the skew part below 90°, the quaternion beyond, and exactly at the switches.
+RC_BOOST_PROP(rotation_vector_is_the_log_map_at_every_angle, ()) {
+  steepwalk::testing::print_rapidcheck_configuration();
+  const double ax = *rc::gen::inRange(-1000, 1001) / 1000.0;
+  const double ay = *rc::gen::inRange(-1000, 1001) / 1000.0;
+  const double az = *rc::gen::inRange(-1000, 1001) / 1000.0;
+  RC_PRE(ax * ax + ay * ay + az * az > 1e-6);
+  const Vec3 axis = Vec3(ax, ay, az).normalized();
+  // Angles from 1e-12 rad to π, denser near the switches (0.05 rad, π/2) and near 0 and π.
+  const int kind = *rc::gen::inRange(0, 5);
+  const double t = *rc::gen::inRange(0, 1000001) / 1e6;
+  const double pi = std::numbers::pi;
+  const double angle = kind == 0   ? std::pow(10.0, -12.0 + 10.0 * t)  // 1e-12 … 1e-2
+                       : kind == 1 ? 0.05 + (t - 0.5) * 1e-3
+                       : kind == 2 ? pi / 2 + (t - 0.5) * 1e-3
+                       : kind == 3 ? pi - std::pow(10.0, -9.0 + 8.0 * t)
+                                   : t * pi;
+  const Mat3 R = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+  const Vec3 e = sm::rotation_vector(R);
+  const Eigen::AngleAxisd ref(R);
+  const Vec3 expected = ref.angle() * ref.axis();
+  // Near π, ±axis·π are the same rotation: compare the rotations there, the vectors elsewhere.
+  if (angle < pi - 1e-6) {
+    RC_ASSERT((e - expected).norm() <= 1e-12);
+  } else {
+    RC_ASSERT((Eigen::AngleAxisd(e.norm(), e.normalized()).toRotationMatrix() - R).norm() <= 1e-9);
+  }
+  RC_ASSERT((e - angle * axis).norm() <= 1e-9 || angle > pi - 1e-6);
+}
+
+BOOST_AUTO_TEST_CASE(rotation_vector_of_the_identity_is_zero) {
+  BOOST_TEST(sm::rotation_vector(Mat3::Identity()).norm() == 0.0);
+  const Mat3 half = Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitY()).toRotationMatrix();
+  BOOST_TEST(std::abs(sm::rotation_vector(half).norm() - std::numbers::pi) < 1e-12);
 }

@@ -8,13 +8,18 @@
 // walking direction. It reads only the estimator's view (GaitInput), never ground truth, and knows nothing about
 // the simulator. The stance-leg references are the controller's (it latches the stance anchors itself).
 //
-// Real time: the constructor sizes everything (it builds a control::GrfOptimizer for the target check); reset(), walk(), halt(), update() and the queries are noexcept, allocate
-// nothing and read no clock (time comes from GaitInput::time_s). Readings of the paper: docs/gait.md.
+// Real time: the constructor sizes everything (the StepPlanner builds a control::GrfOptimizer for the target check);
+// reset(), walk(), halt(), update() and the queries are noexcept, allocate nothing and read no clock (time comes
+// from GaitInput::time_s). No tick carries a whole step plan: the next step is planned ahead in slices while the
+// walk stands or ends a load (plan_ahead), and the load's and stand's height searches run over ticks (SW-GAIT-022).
+// Readings of the paper: docs/gait.md.
 #pragma once
 
 #include <steepwalk/control/grf_optimizer.hpp>
 #include <steepwalk/control/whole_body_controller.hpp>
+#include <steepwalk/gait/config.hpp>
 #include <steepwalk/gait/spline.hpp>
+#include <steepwalk/gait/step_planner.hpp>
 #include <steepwalk/gait/support_region.hpp>
 #include <steepwalk/model/hyq_model.hpp>
 
@@ -30,107 +35,6 @@ enum class Phase : int { kStand = 0, kMoveCom = 1, kUnload = 2, kSwing = 3, kLoa
 /// "stand", "move-com", "unload", "swing", "load"; "?" otherwise.
 [[nodiscard]] const char* phase_name(Phase p) noexcept;
 
-/// Parameters of the static walk: Table 1's (gait sequence, stepLoff, stepH, d, phase durations, h_d) and those the
-/// paper does not give. Every key, its unit and the reason for its default are in docs/gait.md.
-struct GaitConfig {
-  // ---- Table 1 (Sec. 3) ----
-  std::array<model::Leg, model::kNumLegs> gait_sequence{model::Leg::kRH, model::Leg::kRF, model::Leg::kLH,
-                                                        model::Leg::kLF};  ///< a permutation of the four legs
-  double step_length_offset_m = 0.11;                                      ///< stepLoff, [0, 1]
-  double step_height_m = 0.1;                                              ///< stepH, (0, 1]
-  double stability_margin_m = 0.09;                                        ///< d, [0, 1]
-  double t_move_com_s = 4.0;                                               ///< t_mcom (> 0)
-  double t_load_s = 2.5;   ///< t_load, duration of unload and of load (> 0)
-  double t_swing_s = 2.0;  ///< t_sw (> 0)
-  double height_m = 0.6;   ///< h^d, desired robot height, (0, 2]
-
-  // ---- swing end and search (Sec. 3.3) ----
-  double touchdown_force_N = 30.0;  ///< contact when the estimated normal force exceeds this, N (> 0; docs/gait.md)
-  double search_speed_m_s = 0.05;   ///< searching motion along −n after the nominal swing, m/s (> 0)
-  double search_limit_m = 0.12;     ///< longest search, m (> 0); then no-ground
-  double sigma_min_stop_m = 0.03;   ///< stop the search when σ_min(J_foot) of the reference falls below, m/rad (≥ 0)
-  /// Load: start f_max (and f_min) at the normal force measured at touchdown instead of 0 (Sec. 3.2 "from the
-  /// current value"); off by default: starting from 0 keeps the GRF QP continuous (docs/gait.md).
-  bool load_from_touchdown_force = false;
-  // ---- swing shape: knots of the foot path on the plane normal to the surface ----
-  double liftoff_clearance_m = 0.03;  ///< height along n of the lift-off knot, right above the lift-off point (> 0)
-  double liftoff_fraction = 0.2;      ///< time of the lift-off knot as a fraction of t_sw (0 < · < apex)
-  double apex_fraction = 0.5;         ///< time of the via point (height stepH, halfway) as a fraction of t_sw
-  double approach_height_m = 0.03;    ///< height along n of the pre-touchdown knot above the target (> 0)
-  double approach_fraction = 0.8;     ///< time of the pre-touchdown knot (apex < · < 1)
-  // ---- support region and CoM target (Sec. 3.1, Fig. 10) ----
-  double region_area_tolerance_m2 = 1e-5;  ///< iterative projection stops at this outer − inner area gap (> 0)
-  int region_max_vertices = 24;            ///< 3 … kMaxRegionVertices
-  double region_margin_m = 0.02;           ///< the target must lie this far inside the region polygon (≥ 0)
-  double target_check_residual = 0.01;     ///< 3-foot QP check: ‖A f − b‖ ≤ this · m g (> 0)
-  double target_move_fraction = 0.25;      ///< each failed check moves the target this fraction to the centroid
-  int target_max_moves = 8;                ///< ≥ 0
-  // ---- height correction (Sec. 3.4, eq. 12) and stand ----
-  bool height_correction = true;  ///< during load, spline the CoM height to h_d above the feet's mean centre height
-  bool stand_recenter = true;     ///< entering stand after a walk or a halt: move the CoM over the 4 feet's centroid
-  /// Reach margin of every stance leg, m, [0, 0.2]: the CoM height (load: h_d above the feet's mean; move-CoM and the
-  /// stand's recentring: the height at the target) is lowered, in 5 mm steps, until each stance foot's Sec. 3.1
-  /// reference, moved this far further from and closer to its hip, is still within the leg's workspace and joint
-  /// limits. On a slope walked uphill with the base level the hind hips sit higher above their feet than the front
-  /// ones, and h_d measured at the CoM would stretch the hind legs to the end of their reach (docs/gait.md, "Height on
-  /// a slope"). 0 = off.
-  double reach_margin_m = 0.05;
-
-  /// @throws std::invalid_argument naming the key, its value and the allowed range of the first bad parameter.
-  void validate() const;
-};
-
-/// The keys of a GaitConfig (base/fields.hpp), in the order of docs/gait.md.
-template <class Self, class V>
-  requires base::SectionOf<Self, GaitConfig>
-void visit_fields(Self& g, V&& v) {
-  v("gait_sequence", g.gait_sequence, base::names(model::kLegNames));
-  v("step_length_offset_m", g.step_length_offset_m);
-  v("step_height_m", g.step_height_m);
-  v("stability_margin_m", g.stability_margin_m);
-  v("t_move_com_s", g.t_move_com_s);
-  v("t_load_s", g.t_load_s);
-  v("t_swing_s", g.t_swing_s);
-  v("height_m", g.height_m);
-  v("touchdown_force_N", g.touchdown_force_N);
-  v("search_speed_m_s", g.search_speed_m_s);
-  v("search_limit_m", g.search_limit_m);
-  v("sigma_min_stop_m", g.sigma_min_stop_m);
-  v("load_from_touchdown_force", g.load_from_touchdown_force);
-  v("liftoff_clearance_m", g.liftoff_clearance_m);
-  v("liftoff_fraction", g.liftoff_fraction);
-  v("apex_fraction", g.apex_fraction);
-  v("approach_height_m", g.approach_height_m);
-  v("approach_fraction", g.approach_fraction);
-  v("region_area_tolerance_m2", g.region_area_tolerance_m2);
-  v("region_max_vertices", g.region_max_vertices);
-  v("region_margin_m", g.region_margin_m);
-  v("target_check_residual", g.target_check_residual);
-  v("target_move_fraction", g.target_move_fraction);
-  v("target_max_moves", g.target_max_moves);
-  v("height_correction", g.height_correction);
-  v("stand_recenter", g.stand_recenter);
-  v("reach_margin_m", g.reach_margin_m);
-}
-
-/// The estimator's view of the robot, once per tick. Never ground truth. Frames: W world (z up), B base.
-struct GaitInput {
-  double time_s = 0.0;
-  Vec3 base_pos_W = Vec3::Zero();
-  Vec3 base_vel_W = Vec3::Zero();
-  Mat3 R_WB = Mat3::Identity();
-  Vec3 omega_W = Vec3::Zero();
-  Vec3 com_W = Vec3::Zero();      ///< CoM as the controller uses it (base + R Bx_com), m
-  Vec3 com_vel_W = Vec3::Zero();  ///< m/s
-  model::JointVector q = model::JointVector::Zero();
-  model::JointVector qd = model::JointVector::Zero();
-  std::array<Vec3, model::kNumLegs> foot_pos_W{};        ///< foot sphere centres, m
-  std::array<double, model::kNumLegs> normal_force_N{};  ///< estimated normal forces, N
-  std::array<bool, model::kNumLegs> contact{};           ///< estimated contact states
-  std::array<Vec3, model::kNumLegs> normal_W{Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ(), Vec3::UnitZ()};  ///< unit
-  double mu = 0.5;  ///< friction coefficient assumed by the controller
-};
-
 /// Running totals since construction or reset().
 struct GaitCounters {
   std::uint64_t steps = 0;             ///< completed steps (load finished)
@@ -144,6 +48,10 @@ struct GaitCounters {
   std::uint64_t invalid_inputs = 0;    ///< ticks with a non-finite estimate (or μ ≤ 0): nothing advanced
   std::uint64_t height_limits = 0;     ///< CoM heights lowered to keep every stance leg's reach margin
   std::uint64_t reach_failures = 0;    ///< no height within 0.25 m below the wanted one kept the margin (unchanged)
+  // SW-GAIT-022: where the planning work went
+  std::uint64_t plans_ahead = 0;        ///< steps that started with the plan made while standing or loading
+  std::uint64_t synchronous_plans = 0;  ///< steps planned whole in the tick they started (no matching plan ahead)
+  std::uint64_t deferred_heights = 0;   ///< load/stand height searches that needed more than their first tick
 };
 
 class StaticWalk {
@@ -175,6 +83,13 @@ class StaticWalk {
   /// and counters().invalid_inputs counted (before the first usable input ctrl is left untouched). The first usable
   /// input resets the walk if reset() was never called.
   void update(const GaitInput& in, control::ControlInput& ctrl) noexcept;
+
+  /// Background work of the tick (SW-GAIT-022): one unit of the plan of the step the walk would start next — an LP
+  /// of its support region, a 3-foot QP check or 4 heights — while the walk stands or is in the last kPlanLead_s of
+  /// a walking load; nothing otherwise. Call it after update(), with the same input, in ticks that can afford it (the
+  /// tick module skips it when its GRF QP needed the torque-row stage). Without it every step is planned whole in
+  /// its first tick (counters().synchronous_plans), with the same result up to the inputs' noise.
+  void plan_ahead(const GaitInput& in) noexcept;
 
   [[nodiscard]] Phase phase() const noexcept { return phase_; }
   /// Leg of the current step (unloading, swinging or loading; after no-ground the leg left in the air), −1 if none.
@@ -215,19 +130,30 @@ class StaticWalk {
   void start_swing(const GaitInput& in) noexcept;
   void start_load(const GaitInput& in, double f_max_start) noexcept;
   void enter_stand(const GaitInput& in) noexcept;
+  // SW-GAIT-022: the next step planned ahead, and the load/stand height searches spread over ticks.
+  [[nodiscard]] bool next_step(const GaitInput& in, model::Leg& leg, double& z) const noexcept;
+  void use_plan(const StepPlan& plan) noexcept;
+  void begin_height_search(const GaitInput& in, const Vec2& com_xy, double z_max) noexcept;
+  void advance_height_search(double t) noexcept;
+  void count_height(HeightSearch::Outcome outcome) noexcept;
   void evaluate_swing(const GaitInput& in, double t, Vec3& p_W, Vec3& v_W, Vec3& a_W) const noexcept;
   bool swing_joint_reference(const GaitInput& in, const Vec3& p_W, const Vec3& v_W, const Vec3& a_W) noexcept;
   void write_output(double t, control::ControlInput& ctrl) noexcept;
   [[nodiscard]] static bool input_usable(const GaitInput& in) noexcept;
   [[nodiscard]] Vec3 contact_point_W(const GaitInput& in, int leg) const noexcept;
 
+  /// A walking load plans the next step in its last kPlanLead_s (≈ 30 ticks of work, SW-GAIT-022; the loading
+  /// foot carries about 2/3 of its load by then).
+  static constexpr double kPlanLead_s = 1.0;
+
   const control::ControllerConfig& cc_;
   const GaitConfig& gc_;
   const model::HyqModel& model_;
   const double mass_;
   const double f_max_default_;  // f_max_mass_multiple · m
-  control::GrfOptimizer check_qp_;
-  control::GrfScene check_scene_{};
+  StepPlanner planner_;
+  HeightSearch height_search_{};  // of the load (eq. 12) or the stand's recentring, while its phase lasts
+  unsigned plan_check_ticks_ = 0;
 
   // state
   bool initialized_ = false;

@@ -69,6 +69,52 @@ struct SupportRegion {
   [[nodiscard]] Vec2 centroid() const noexcept;
 };
 
+namespace detail {
+inline constexpr int kRegionGenerators = 4;                                // edges of one friction pyramid
+inline constexpr int kRegionLambda = 3 * kRegionGenerators;                // 12
+inline constexpr int kRegionStructural = kRegionLambda + 3 + 3;            // λ, f_max slacks, f_min slacks
+inline constexpr int kRegionRows = 4 + 3 + 3;                              // force (3), vertical moment, f_max, f_min
+/// The standard-form LP of one region (its constraints; each direction d only changes the cost).
+struct RegionLp {
+  Eigen::Matrix<double, kRegionRows, kRegionStructural> A;
+  Eigen::Matrix<double, kRegionRows, 1> b;
+  Eigen::Matrix<double, 2, kRegionLambda> C;  // c − p̄ = C λ (scaled forces)
+  std::array<std::array<Vec3, kRegionGenerators>, 3> g;
+  Vec2 p_mean = Vec2::Zero();
+  double weight = 0.0;  // m·9.81
+};
+}  // namespace detail
+
+/// The iterative projection one LP at a time, so that a caller with a per-tick budget can spread the LPs of one
+/// region over several ticks (the gait plans a step ahead: SW-GAIT-022). compute_support_region() runs it to the end;
+/// both give the same region, bit for bit. Fixed-size, noexcept, allocation-free.
+class RegionProjection {
+ public:
+  /// Starts the projection of the region of three contacts and robot mass mass_kg; solves no LP yet.
+  void begin(const std::array<RegionContact, 3>& contacts, double mass_kg, const RegionSettings& settings) noexcept;
+  /// Solves the next LP of the projection (or, when none is left, completes the polygon without one). True while
+  /// work remains; false once region() is final (also when nothing was begun).
+  bool step() noexcept;
+  [[nodiscard]] bool done() const noexcept { return stage_ == Stage::kDone; }
+  /// The region; final once done() (valid when the equilibrium problem is feasible).
+  [[nodiscard]] const SupportRegion& region() const noexcept { return region_; }
+
+ private:
+  enum class Stage : int { kIdle, kInitial, kRefine, kDone };
+  [[nodiscard]] double gap_of_edge(int i) const noexcept;
+  void finish() noexcept;
+
+  Stage stage_ = Stage::kIdle;
+  detail::RegionLp lp_{};
+  SupportRegion region_{};
+  RegionSettings settings_{};
+  int max_vertices_ = 3;
+  int n_ = 0;  // vertices so far, CCW, with the LP direction that found each
+  std::array<Vec2, kMaxRegionVertices> dir_{};
+  std::array<double, kMaxRegionVertices> support_{};  // dirᵀ vertex: the supporting line's offset
+  std::array<bool, kMaxRegionVertices> exact_{};      // edge i (vertex i to i + 1) lies on the boundary
+};
+
 /// Computes the region for three contacts and robot mass mass_kg (g = 9.81 m/s² along −z). Returns region.valid.
 bool compute_support_region(const std::array<RegionContact, 3>& contacts, double mass_kg,
                             const RegionSettings& settings, SupportRegion& region) noexcept;

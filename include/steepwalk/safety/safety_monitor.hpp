@@ -205,6 +205,8 @@ class SafetyMonitor {
   void set_level(Level level) noexcept;
 
   const SafetyConfig& config_;
+  double cos_max_attitude_ = 1.0;  // cos and sin of max_roll_pitch_rad
+  double sin_max_attitude_ = 0.0;
   std::array<double, kNumJoints> q_lower_{};  // model joint limits, rad
   std::array<double, kNumJoints> q_upper_{};
 

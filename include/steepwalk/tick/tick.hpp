@@ -106,9 +106,13 @@ struct Telemetry {
   std::array<double, 6> wrench_des{};                ///< b of eq. 6 (N; N m about the CoM), W
   double wrench_residual = 0.0;                      ///< |A f − b| of the applied forces
   std::array<double, 3> com_est_W{};                 ///< estimated CoM
-  std::array<double, 3> base_rpy_rad{};              ///< roll, pitch, yaw from the IMU orientation
+  std::array<double, 9> R_WB{};                      ///< estimated base orientation, row-major
   std::array<double, 3> swing_foot_des_W{};          ///< swing-foot reference (zero when no leg swings)
   double time_s = 0.0;                               ///< sensor time of the last accepted step
+
+  /// Roll, pitch, yaw (Z-Y-X) of R_WB, computed when asked (the three inverse trigonometric calls are not part of
+  /// the tick).
+  [[nodiscard]] std::array<double, 3> base_rpy_rad() const noexcept;
 };
 
 /// Running totals since the TickData was built (sw_counters).
@@ -203,6 +207,7 @@ class TickData {
   estimation::SensorFrame frame_{};
   model::RobotKinematics kinematics_{};  // of frame_, computed once per tick and shared (SW-TICK-003)
   control::ControlInput in_{};
+  gait::GaitInput gait_in_{};  // this tick's input to the gait (update, then plan_ahead)
   control::ControlOutput out_{};
   Phase phase_ = Phase::kStand;
   int swing_leg_ = -1;

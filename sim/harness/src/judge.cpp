@@ -276,8 +276,12 @@ void Judge::observe(const TruthSample& t, const ControllerSample* ctrl) {
     const std::size_t bin = std::min(kTickHistogramUs, static_cast<std::size_t>(std::max(0.0, us)));
     ++tick_us_histogram_[bin];
     tick_us_sum_ += us;
+    if (us > r.tick_time.max_us || r.tick_time.max_tick < 0) {
+      r.tick_time.max_us = us;
+      r.tick_time.max_tick = r.tick_time.samples;
+      r.tick_time.max_time_s = t.time_s;
+    }
     ++r.tick_time.samples;
-    r.tick_time.max_us = std::max(r.tick_time.max_us, us);
   }
   if (!ctrl->have_telemetry) return;
 

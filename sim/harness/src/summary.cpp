@@ -245,6 +245,8 @@ void qp(Json& j, const RunResult& r) {
   j.number("p50", g.tick_time.p50_us);
   j.number("p99", g.tick_time.p99_us);
   j.number("max", g.tick_time.max_us);
+  j.integer("max_tick", g.tick_time.max_tick);
+  j.number("max_time_s", g.tick_time.max_time_s);
   j.end_object();
   if (r.have_counters) {
     j.integer("solves", static_cast<long long>(r.counters.qp_solves));

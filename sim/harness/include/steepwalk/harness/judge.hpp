@@ -108,6 +108,8 @@ struct TickTimeStats {
   double p50_us = 0.0;
   double p99_us = 0.0;
   double max_us = 0.0;
+  long max_tick = -1;       ///< index (0-based, in call order) of the slowest sw_step: scripts/callgrind-walk's tick
+  double max_time_s = 0.0;  ///< its sensor time
 };
 
 struct JudgeReport {
