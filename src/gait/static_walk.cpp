@@ -212,7 +212,8 @@ bool StaticWalk::next_step(const GaitInput& in, Leg& leg, double& z) const noexc
 }
 
 void StaticWalk::plan_ahead(const GaitInput& in) noexcept {
-  if (!initialized_ || !input_usable(in)) return;
+  // The input is update()'s of this tick: its verdict stands (no second scan of every value).
+  if (!initialized_ || !last_input_usable_ || in.time_s != last_time_s_) return;
   Leg leg = Leg::kLF;
   double z = 0.0;
   if (!next_step(in, leg, z)) return;
@@ -436,9 +437,11 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
     // Nothing advances on an unusable estimate: the last outputs are repeated (at the last good time), so the
     // controller keeps its references; the safety monitor judges the estimate itself.
     ++counters_.invalid_inputs;
+    last_input_usable_ = false;
     if (initialized_) write_output(last_time_s_, ctrl);
     return;
   }
+  last_input_usable_ = true;
   if (!initialized_) reset(in);
   advance_height_search(in.time_s);
   last_com_W_ = in.com_W;

@@ -185,8 +185,13 @@ struct TickSteps {
   }
 
   static gait::GaitInput gait_input(const TickModel& m, const TickData& d) noexcept {
-    const estimation::EstimatorState& e = d.estimator_.state();
     gait::GaitInput g;
+    fill_gait_input(m, d, g);
+    return g;
+  }
+
+  static void fill_gait_input(const TickModel& m, const TickData& d, gait::GaitInput& g) noexcept {
+    const estimation::EstimatorState& e = d.estimator_.state();
     g.time_s = e.time_s;
     g.base_pos_W = e.base_pos_W;
     g.base_vel_W = e.base_vel_W;
@@ -204,7 +209,6 @@ struct TickSteps {
     const bool flat = m.config().variant == control::ControllerVariant::kFlatNormals;
     for (std::size_t u = 0; u < kNumLegs; ++u) g.normal_W[u] = flat ? Vec3::UnitZ() : d.normal_W_[u];
     g.mu = d.mu_;
-    return g;
   }
 
   // Damping-only torques with the monitor's faults: the robot is not controlled this tick.
@@ -243,7 +247,7 @@ struct TickSteps {
         d.walk_active_ = false;
       }
     }
-    d.gait_in_ = gait_input(m, d);
+    fill_gait_input(m, d, d.gait_in_);
     d.gait_.update(d.gait_in_, d.in_);
     if (d.walk_active_ && !d.gait_.walking() && d.gait_.phase() == gait::Phase::kStand && !d.gait_.halted())
       d.walk_active_ = false;

@@ -86,7 +86,8 @@ class StaticWalk {
 
   /// Background work of the tick (SW-GAIT-022): one unit of the plan of the step the walk would start next — an LP
   /// of its support region, a 3-foot QP check or 4 heights — while the walk stands or is in the last kPlanLead_s of
-  /// a walking load; nothing otherwise. Call it after update(), with the same input, in ticks that can afford it (the
+  /// a walking load; nothing otherwise, and nothing unless update() accepted this input (same time) just before.
+  /// Call it after update(), with the same input, in ticks that can afford it (the
   /// tick module skips it when its GRF QP needed the torque-row stage). Without it every step is planned whole in
   /// its first tick (counters().synchronous_plans), with the same result up to the inputs' noise.
   void plan_ahead(const GaitInput& in) noexcept;
@@ -154,6 +155,7 @@ class StaticWalk {
   StepPlanner planner_;
   HeightSearch height_search_{};  // of the load (eq. 12) or the stand's recentring, while its phase lasts
   unsigned plan_check_ticks_ = 0;
+  bool last_input_usable_ = false;  // update()'s verdict on the input plan_ahead() is given
 
   // state
   bool initialized_ = false;
