@@ -25,4 +25,12 @@ if(TARGET steepwalk_testing)
   target_include_directories(bench_abi_tick PRIVATE ${PROJECT_SOURCE_DIR}/tests/control)
   target_link_libraries(bench_abi_tick PRIVATE steepwalk::steepwalk steepwalk::control steepwalk_testing)
   steepwalk_warnings(bench_abi_tick)
+  # SW-PERF-001: the tick's instruction count (callgrind; exact, so asserted). Needs valgrind, not the sanitizers.
+  find_program(STEEPWALK_VALGRIND valgrind)
+  if(STEEPWALK_VALGRIND AND NOT STEEPWALK_SANITIZE)
+    add_test(NAME perf_tick_instructions
+             COMMAND ${STEEPWALK_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/tick/check_tick_instructions.py
+                     --script ${PROJECT_SOURCE_DIR}/scripts/callgrind-tick --bench $<TARGET_FILE:bench_abi_tick>)
+    steepwalk_test_properties(perf_tick_instructions REQS SW-PERF-001 LABELS tick perf TIMEOUT 120)
+  endif()
 endif()

@@ -2208,6 +2208,16 @@ requirements:
       height_search_in_slices_and_a_deferred_load_height, update_allocates_nothing; the largest tick of the default
       50° walk: scripts/callgrind-walk (docs/performance.md)
     tests: [gait_unit]
+  - id: SW-PERF-001
+    statement: >-
+      The 1 kHz tick (sw_step through the C ABI: safety monitor, estimator, gait, whole-body controller and its GRF
+      QP) of HyQ standing in the 50° groove on bench_abi_tick's frames (joint angles dithered by ±1 mrad, so that every
+      tick solves a fresh QP, warm-started) executes at most 35 000 instructions per tick (callgrind around the
+      measured loop only, scripts/callgrind-tick) and allocates nothing. Wall time, the real-time factor of the
+      closed loop and the largest tick of a whole walk are measured, not asserted: docs/performance.md.
+    source: "issue 12 §3 (the tick: median ≤ 35 000 instructions, today ≈ 70 600)"
+    verification: "test: perf_tick_instructions (scripts/callgrind-tick 2000, ≤ 35 000 and > 20 000 per tick); abi_misuse step_allocates_nothing; bench_abi_tick exits non-zero on an allocation"
+    tests: [perf_tick_instructions, abi_misuse]
   - id: SW-HARN-132
     statement: >-
       Acceptance: a 15° slope rising in the walking direction, base kept horizontal, 2 m: passes every criterion of the
