@@ -128,7 +128,7 @@ requirements:
     source: issue 2 §3 (no splitting of two-sided rows; no dense unit rows)
     verification: >-
       test — qp_solver_unit checks the active side of a two-sided row at each side and of a bound; inspection of
-      solver.cpp
+      src/qp/active_set.hpp
     tests: [qp_solver_unit]
   - id: SW-QP-014
     statement: >-
@@ -1215,6 +1215,14 @@ requirements:
     verification: "test: C consumer with a configuration file"
     tests: [abi_c_consumer_inscribed]
 
+  - id: SW-CTRL-034
+    statement: >-
+      GrfOptimizer keeps, per contact slot, the tangents, the pyramid's μ' and the pyramid rows of eq. 8 of the last
+      (normal, walk direction, μ) seen there and recomputes them whenever one of the three changes bit for bit: a reused
+      optimizer gives bit for bit the answers (forces, cone margins, certificate) of a fresh optimizer per scene.
+    source: "issue 12 §3 (the tick: the per-contact rows of the groove's fixed walls are the same every tick)"
+    verification: "test: control_grf_properties reused_optimizer_answers_as_a_fresh_one (RapidCheck: two random scenes and the first again, changing normals, μ, walk direction and stance set)"
+    tests: [control_grf_properties]
   - id: SW-CTRL-033
     statement: >-
       Stance legs' feed-forward torques include the leg's own gravity torques, τ_ff = g_leg − J_iᵀ f_i (the joint
@@ -2111,7 +2119,7 @@ requirements:
     source: >-
       Issue 2 (solver correctness); fuzz finding grf_all_fmax_zero_nonfinite_x (the gait ramps f_max and f_min to
       zero on an unloading leg, paper Sec. 3.2). A dependent violated constraint whose value on the face, sum r_i b_i,
-      satisfies it is round-off at a degenerate vertex and is set aside without stepping (src/qp/solver.cpp).
+      satisfies it is round-off at a degenerate vertex and is set aside without stepping (src/qp/active_set.hpp).
     verification: >-
       test: RapidCheck properties on constructed degenerate optima and on unloaded GRF problems, plus the decoded
       fuzz finding (tests/qp/data/grf_all_fmax_zero_degenerate.qp); the fuzz input is in the replay corpus.

@@ -186,9 +186,15 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
 
     Vec3& t1 = t1_[ui];
     Vec3& t2 = t2_[ui];
-    contact_tangents(k.normal_W, scene.walk_direction_W, t1, t2);
-    const double mu = pyramid_mu(k.mu, settings_.friction_pyramid);
-    mu_eff_[ui] = mu;
+    ContactRows& cr = contact_rows_[ui];
+    if (!(cr.normal_W == k.normal_W && cr.walk_W == scene.walk_direction_W && cr.mu == k.mu)) {
+      contact_tangents(k.normal_W, scene.walk_direction_W, t1, t2);
+      mu_eff_[ui] = pyramid_mu(k.mu, settings_.friction_pyramid);
+      cr.rows = pyramid_rows(k.normal_W, t1, t2, mu_eff_[ui], settings_.friction_pyramid);
+      cr.normal_W = k.normal_W;
+      cr.walk_W = scene.walk_direction_W;
+      cr.mu = k.mu;
+    }
 
     // Regulariser W of eq. 6, block-diagonal in the contacts.
     Mat3 Wi = Mat3::Identity();  // kForceNorm
@@ -220,7 +226,7 @@ void GrfOptimizer::build(const GrfScene& scene) noexcept {
 
     // Eq. 7–8 in the row layout of shared/qp/grf-groove-dev.qp: the ≥ 0 rows of eq. 8 negated to ≤ 0.
     const int r = kRowsPerContact * i;
-    const std::array<Vec3, kPyramidRows> rows = pyramid_rows(k.normal_W, t1, t2, mu, settings_.friction_pyramid);
+    const std::array<Vec3, kPyramidRows>& rows = cr.rows;
     for (int j = 0; j < kPyramidRows; ++j) C_.block<1, 3>(r + j, 3 * i) = rows[static_cast<std::size_t>(j)].transpose();
     C_.block<1, 3>(r + 4, 3 * i) = k.normal_W.transpose();
     for (int j = 0; j < kPyramidRows; ++j) {

@@ -16,11 +16,6 @@ namespace {
 
 using model::Leg;
 
-Vec3 unit_or_z(const Vec3& n) noexcept {
-  const double len = n.norm();
-  return (len > 1e-9 && std::isfinite(len)) ? Vec3(n / len) : Vec3(Vec3::UnitZ());
-}
-
 Vec3 leg_vec(const model::JointVector& v, int leg) noexcept { return v.segment<3>(3 * leg); }
 
 }  // namespace

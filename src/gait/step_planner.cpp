@@ -9,11 +9,6 @@ namespace {
 
 using model::Leg;
 
-Vec3 unit_or_z(const Vec3& n) noexcept {
-  const double len = n.norm();
-  return (len > 1e-9 && std::isfinite(len)) ? Vec3(n / len) : Vec3(Vec3::UnitZ());
-}
-
 // The 3-foot check needs feasibility, not the controller's trade-off: a force-norm regulariser with a tiny weight
 // makes the least-squares residual ≈ 0 whenever the wrench can be produced.
 control::GrfSettings check_settings(const control::ControllerConfig& cc) noexcept {

@@ -5,7 +5,7 @@ find_package(yaml-cpp REQUIRED)
 steepwalk_add_test(control_grf_properties
   SOURCES control_grf_properties_test.cpp
   LIBS steepwalk::control steepwalk_testing
-  REQS SW-CTRL-004 SW-CTRL-005 SW-CTRL-006 SW-CTRL-007 SW-CTRL-008 SW-CTRL-010 SW-CTRL-018 SW-CTRL-120
+  REQS SW-CTRL-004 SW-CTRL-005 SW-CTRL-006 SW-CTRL-007 SW-CTRL-008 SW-CTRL-010 SW-CTRL-018 SW-CTRL-120 SW-CTRL-034
   LABELS control property
   ENV "RC_PARAMS=seed=20261214 max_success=1000"
   TIMEOUT 300)

@@ -341,6 +341,31 @@ RC_BOOST_PROP(scaling_mass_inertia_bounds_gains_scales_forces, ()) {
 }
 
 // The solve allocates nothing, for every contact count and with the torque-row stage.
+// SW-CTRL-034: an optimizer reused over scenes whose normals, μ, walk direction and stance set change gives, bit for
+// bit, the cold answers of a fresh optimizer per scene (the per-slot tangents and pyramid rows are recomputed
+// whenever their inputs change), and a scene seen again gives its first answer again.
+RC_BOOST_PROP(reused_optimizer_answers_as_a_fresh_one, ()) {
+  steepwalk::testing::print_rapidcheck_configuration();
+  const Case a = gen_case(false);
+  Case b = gen_case(false);
+  b.cfg = a.cfg;  // one optimizer's settings
+  const std::array<GrfScene, 3> scenes{scene_of(a), scene_of(b), scene_of(a)};
+  GrfOptimizer reused(a.cfg);
+  std::array<std::array<Vec3, 4>, 3> got{};
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const GrfResult& r = reused.solve(scenes[k], false);
+    GrfOptimizer fresh(a.cfg);
+    const GrfResult& f = fresh.solve(scenes[k], false);
+    RC_ASSERT(r.certified == f.certified);
+    for (std::size_t i = 0; i < 4; ++i) {
+      RC_ASSERT((r.force_W[i] == f.force_W[i]));
+      RC_ASSERT(r.cone_margin_N[i] == f.cone_margin_N[i]);
+      got[k][i] = r.force_W[i];
+    }
+  }
+  for (std::size_t i = 0; i < 4; ++i) RC_ASSERT((got[0][i] == got[2][i]));
+}
+
 BOOST_AUTO_TEST_CASE(solve_allocates_nothing) {
   ControllerConfig cfg;
   cfg.torque_limit_constraints = true;

@@ -30,6 +30,7 @@
 #include <steepwalk/qp/solver.hpp>
 
 #include <array>
+#include <limits>
 #include <memory>
 
 namespace steepwalk::control {
@@ -195,6 +196,15 @@ class GrfOptimizer {
   VVector x_;
   std::array<Vec3, kMaxContacts> t1_{}, t2_{};
   std::array<double, kMaxContacts> mu_eff_{};
+  // Per contact slot: the tangents, μ' and pyramid rows (eq. 8) of the last (normal, walk direction, μ) seen there,
+  // recomputed only when one of them changes bit for bit (on the groove walls they never do). NaN keys: empty.
+  struct ContactRows {
+    Vec3 normal_W = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    Vec3 walk_W = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+    double mu = std::numeric_limits<double>::quiet_NaN();
+    std::array<Vec3, kPyramidRows> rows{};
+  };
+  std::array<ContactRows, kMaxContacts> contact_rows_{};
   bool torque_rows_active_ = false;  // a torque row was active in the last certified full-problem answer
   bool layout_valid_ = false;        // n_, m_, m_full_ describe the zero pattern of A_, W_, C_
   GrfResult result_;

@@ -8,12 +8,19 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cmath>
 
 namespace steepwalk::gait {
 
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+
+/// n / ‖n‖, or +z when n has no direction (zero or not finite): the surface normal as the walk uses it.
+[[nodiscard]] inline Vec3 unit_or_z(const Vec3& n) noexcept {
+  const double len = n.norm();
+  return (len > 1e-9 && std::isfinite(len)) ? Vec3(n / len) : Vec3(Vec3::UnitZ());
+}
 
 /// Parameters of the static walk: Table 1's (gait sequence, stepLoff, stepH, d, phase durations, h_d) and those the
 /// paper does not give. Every key, its unit and the reason for its default are in docs/gait.md.
