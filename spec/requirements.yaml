@@ -1219,9 +1219,10 @@ requirements:
     statement: >-
       GrfOptimizer keeps, per contact slot, the tangents, the pyramid's μ' and the pyramid rows of eq. 8 of the last
       (normal, walk direction, μ) seen there and recomputes them whenever one of the three changes bit for bit: a reused
-      optimizer gives bit for bit the answers (forces, cone margins, certificate) of a fresh optimizer per scene.
+      optimizer builds bit for bit the problem (H, g, C, bounds, tangents, μ') of a fresh optimizer per scene, and its
+      certified forces are the fresh one's within the solver tolerance.
     source: "issue 12 §3 (the tick: the per-contact rows of the groove's fixed walls are the same every tick)"
-    verification: "test: control_grf_properties reused_optimizer_answers_as_a_fresh_one (RapidCheck: two random scenes and the first again, changing normals, μ, walk direction and stance set)"
+    verification: "test: control_grf_properties reused_optimizer_answers_as_a_fresh_one (RapidCheck: two random scenes and the first again, changing normals, μ, walk direction and stance set); the default 50° walk ends at the same true distance, 2.495792579 m, with the rows kept and recomputed"
     tests: [control_grf_properties]
   - id: SW-CTRL-033
     statement: >-

@@ -17,7 +17,7 @@ constexpr int kGenerators = detail::kRegionGenerators;
 constexpr int kLambda = detail::kRegionLambda;
 constexpr int kStructural = detail::kRegionStructural;
 constexpr int kRows = detail::kRegionRows;
-constexpr int kCols = kStructural + kRows + 1;  // + artificials + right-hand side
+constexpr int kCols = detail::kRegionCols;
 constexpr int kRhs = kCols - 1;
 constexpr double kPivotTolerance = 1e-10;
 constexpr double kFeasibilityTolerance = 1e-9;  // phase-1 optimum (scaled units: forces / (m g))
@@ -39,14 +39,17 @@ class Simplex {
     }
   }
 
-  LpStatus solve(const Eigen::Matrix<double, kStructural, 1>& c) noexcept {
-    // Phase 1: minimise the sum of the artificials.
+  /// From the tableau and basis phase 1 left (a feasible basis of A x = b, x ≥ 0).
+  Simplex(const Tableau& T, const std::array<int, kRows>& basis) noexcept : T_(T), basis_(basis) {}
+
+  /// Phase 1: a feasible basis (minimise the sum of the artificials), then the artificials at zero driven out.
+  LpStatus phase1() noexcept {
     T_.row(kRows).setZero();
     for (int i = 0; i < kRows; ++i) {
       T_.row(kRows).head<kStructural>() -= T_.row(i).head<kStructural>();
       T_(kRows, kRhs) -= T_(i, kRhs);
     }
-    LpStatus st = iterate(kStructural + kRows);
+    const LpStatus st = iterate(kStructural + kRows);
     if (st != LpStatus::kOptimal) return st;
     if (-T_(kRows, kRhs) > kFeasibilityTolerance) return LpStatus::kInfeasible;
     // Drive artificials (at zero) out of the basis; a row with no structural pivot is redundant and stays.
@@ -59,7 +62,11 @@ class Simplex {
         }
       }
     }
-    // Phase 2: reduced costs of the original objective; artificials may not re-enter.
+    return LpStatus::kOptimal;
+  }
+
+  /// Phase 2 from phase 1's basis: minimise cᵀx; artificials may not re-enter.
+  LpStatus phase2(const Eigen::Matrix<double, kStructural, 1>& c) noexcept {
     T_.row(kRows).setZero();
     T_.row(kRows).head<kStructural>() = c.transpose();
     for (int i = 0; i < kRows; ++i) {
@@ -69,6 +76,9 @@ class Simplex {
     }
     return iterate(kStructural);
   }
+
+  [[nodiscard]] const Tableau& tableau() const noexcept { return T_; }
+  [[nodiscard]] const std::array<int, kRows>& basis() const noexcept { return basis_; }
 
   /// Value of structural variable j in the current basic solution.
   void solution(Eigen::Matrix<double, kStructural, 1>& x) const noexcept {
@@ -129,6 +139,7 @@ using LpData = detail::RegionLp;
 
 void build_lp(const std::array<RegionContact, 3>& contacts, double mass_kg, const RegionSettings& s,
               LpData& lp) noexcept {
+  lp.phase1_done = false;
   lp.weight = mass_kg * 9.81;
   Vec3 mean = Vec3::Zero();
   for (const RegionContact& k : contacts) mean += k.p_W / 3.0;
@@ -163,11 +174,24 @@ void build_lp(const std::array<RegionContact, 3>& contacts, double mass_kg, cons
   }
 }
 
-LpStatus solve_lp(const LpData& lp, const Vec2& d, Vec2& c, std::array<Vec3, 3>& forces_W) noexcept {
+// Phase 1 of the region's LPs, kept in lp (it does not depend on the direction).
+void prepare_lp(LpData& lp) noexcept {
+  if (lp.phase1_done) return;
+  Simplex first(lp.A, lp.b);
+  lp.phase1_status = static_cast<int>(first.phase1());
+  lp.phase1_tableau = first.tableau();
+  lp.phase1_basis = first.basis();
+  lp.phase1_done = true;
+}
+
+// max dᵀc over the region's LP: phase 2 from the kept phase 1 (run first if it was not).
+LpStatus solve_lp(LpData& lp, const Vec2& d, Vec2& c, std::array<Vec3, 3>& forces_W) noexcept {
   Eigen::Matrix<double, kStructural, 1> cost = Eigen::Matrix<double, kStructural, 1>::Zero();
   cost.head<kLambda>() = -(d.transpose() * lp.C).transpose();  // maximise dᵀc
-  Simplex simplex(lp.A, lp.b);
-  const LpStatus st = simplex.solve(cost);
+  prepare_lp(lp);
+  if (lp.phase1_status != static_cast<int>(LpStatus::kOptimal)) return static_cast<LpStatus>(lp.phase1_status);
+  Simplex simplex(lp.phase1_tableau, lp.phase1_basis);
+  const LpStatus st = simplex.phase2(cost);
   if (st != LpStatus::kOptimal) return st;
   Eigen::Matrix<double, kStructural, 1> x;
   simplex.solution(x);
@@ -252,6 +276,10 @@ double RegionProjection::gap_of_edge(int i) const noexcept {
 }
 
 bool RegionProjection::step() noexcept {
+  if (stage_ == Stage::kInitial && !lp_.phase1_done) {
+    prepare_lp(lp_);  // a step of its own: phase 1 costs about as much as a whole LP's phase 2
+    return true;
+  }
   if (stage_ == Stage::kInitial) {
     // Three LPs 120° apart give the first (inner) triangle.
     const double angle = 2.0 * std::numbers::pi * n_ / 3.0;

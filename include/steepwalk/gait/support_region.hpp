@@ -74,6 +74,7 @@ inline constexpr int kRegionGenerators = 4;                                // ed
 inline constexpr int kRegionLambda = 3 * kRegionGenerators;                // 12
 inline constexpr int kRegionStructural = kRegionLambda + 3 + 3;            // λ, f_max slacks, f_min slacks
 inline constexpr int kRegionRows = 4 + 3 + 3;                              // force (3), vertical moment, f_max, f_min
+inline constexpr int kRegionCols = kRegionStructural + kRegionRows + 1;  // + artificials + right-hand side
 /// The standard-form LP of one region (its constraints; each direction d only changes the cost).
 struct RegionLp {
   Eigen::Matrix<double, kRegionRows, kRegionStructural> A;
@@ -82,6 +83,12 @@ struct RegionLp {
   std::array<std::array<Vec3, kRegionGenerators>, 3> g;
   Vec2 p_mean = Vec2::Zero();
   double weight = 0.0;  // m·9.81
+  // Phase 1 of the simplex depends on A and b only: its final tableau and basis, kept after the region's first LP
+  // so that every later LP of the region runs phase 2 alone from there (the same pivots as from scratch).
+  bool phase1_done = false;
+  int phase1_status = 0;  // LpStatus
+  Eigen::Matrix<double, kRegionRows + 1, kRegionCols> phase1_tableau;
+  std::array<int, kRegionRows> phase1_basis{};
 };
 }  // namespace detail
 
@@ -92,8 +99,9 @@ class RegionProjection {
  public:
   /// Starts the projection of the region of three contacts and robot mass mass_kg; solves no LP yet.
   void begin(const std::array<RegionContact, 3>& contacts, double mass_kg, const RegionSettings& settings) noexcept;
-  /// Solves the next LP of the projection (or, when none is left, completes the polygon without one). True while
-  /// work remains; false once region() is final (also when nothing was begun).
+  /// Solves the next LP of the projection (the first call: phase 1 of the simplex, which every LP of the region
+  /// shares; when none is left, completes the polygon without one). True while work remains; false once region() is
+  /// final (also when nothing was begun).
   bool step() noexcept;
   [[nodiscard]] bool done() const noexcept { return stage_ == Stage::kDone; }
   /// The region; final once done() (valid when the equilibrium problem is feasible).
