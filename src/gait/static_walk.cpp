@@ -84,7 +84,6 @@ StaticWalk::StaticWalk(const control::ControllerConfig& cc, const GaitConfig& gc
     : cc_(cc),
       gc_(gc),
       model_(m),
-      mass_(m.total_mass()),
       f_max_default_(cc.f_max_mass_multiple * m.total_mass()),
       planner_(cc, gc, m) {}
 

@@ -371,7 +371,7 @@ Status step(const TickModel& m, const Sensors& s, TickData& d, Command& out) noe
   TickSteps::plan(m, dec.level, d);
   TickSteps::control(m, d);
   // Background work (SW-GAIT-022): a unit of the next step's plan, in ticks whose GRF QP did not need the torque-row
-  // stage (the dearest ticks, ≈ 2.5× the median), so that no tick carries both.
+  // stage (the dearest ticks, up to ≈ 2.8× the median), so that no tick carries both.
   if (!d.out_.qp_torque_rows_used) d.gait_.plan_ahead(d.gait_in_);
   return TickSteps::command(dec.faults, dec.level, d, out);
 }

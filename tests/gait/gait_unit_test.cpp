@@ -947,6 +947,8 @@ BOOST_AUTO_TEST_CASE(height_search_in_slices_and_a_deferred_load_height) {
   BOOST_REQUIRE(q.run_until(20.0, [&] { return q.walk.phase() == Phase::kLoad; }));
   const double t_load = q.t - kDt;
   const double z_start = q.ctrl.desired.com_W.z();
+  const Eigen::Vector2d xy_start = q.ctrl.desired.com_W.head<2>();
+  const gait::GaitInput at_touchdown = q.robot.input(t_load);
   BOOST_TEST(q.walk.counters().deferred_heights == 1u);
   double z_prev = z_start;
   double max_jump = 0.0;
@@ -958,4 +960,11 @@ BOOST_AUTO_TEST_CASE(height_search_in_slices_and_a_deferred_load_height) {
   BOOST_TEST(std::abs(q.t - kDt - t_load - gc.t_load_s) < 1.5 * kDt);  // the load lasts t_load
   BOOST_TEST(q.walk.counters().height_limits >= 1u);
   BOOST_TEST(max_jump < 1e-3);  // continuous (≤ 1 mm per tick)
+  // The next move-CoM starts where the load's spline came to rest: at the height the whole search gives, at rest.
+  double z_feet_td = 0.0;
+  for (const Vec3& f : at_touchdown.foot_pos_W) z_feet_td += f.z() / 4.0;
+  const double z_found = q.walk.reach_limited_height(at_touchdown, xy_start, z_feet_td + gc.height_m, -1);
+  BOOST_REQUIRE(z_found < z_feet_td + gc.height_m - 4 * gait::HeightSearch::kStep_m);  // really more than 4 heights
+  BOOST_TEST(std::abs(q.ctrl.desired.com_W.z() - z_found) < 1e-9);
+  BOOST_TEST(std::abs(q.ctrl.desired.com_vel_W.z()) < 1e-9);
 }

@@ -150,7 +150,6 @@ class StaticWalk {
   const control::ControllerConfig& cc_;
   const GaitConfig& gc_;
   const model::HyqModel& model_;
-  const double mass_;
   const double f_max_default_;  // f_max_mass_multiple · m
   StepPlanner planner_;
   HeightSearch height_search_{};  // of the load (eq. 12) or the stand's recentring, while its phase lasts
