@@ -673,22 +673,66 @@ Outcome solve_and_check(SolverT& solver, const qp::ProblemView& p, const Facts& 
   return o;
 }
 
+// A certified "solved" point x and a certified Farkas certificate (y, z) of the same problem contradict each other
+// only beyond their tolerances. For any x, Σ_k y_k (b_k − C_k x) + Σ_j z_j (b_j − x_j) = gap − (Cᵀy + z)ᵀx, with
+// b the bound each multiplier's sign selects and gap = Σ mult·b < 0. At a point that violates row k by at most
+// tol·P_k (P_k = 1 + max(‖x‖∞, (|C||x|)_k), the KKT certificate's per-row scale) and bound j by at most
+// tol·(1 + |x_j|), the left side is ≥ −Σ|y_k| tol P_k − Σ|z_j| tol (1 + |x_j|); so the pair is consistent exactly when
+// −gap ≤ Σ|y_k| tol P_k + Σ|z_j| tol (1 + |x_j|) + |(Cᵀy + z)ᵀx| + rounding. A problem that close to the boundary of
+// feasibility has no decidable answer at this tolerance (e.g. rows of 1e12 components that cancel), and either
+// answer is right; anything beyond it is a wrong certificate.
+bool feasibility_undecidable(const qp::ProblemView& p, const VectorXd& x, const VectorXd& y, const VectorXd& z,
+                             double tol, double infinity) {
+  const Index n = p.n(), m = p.m();
+  const auto present = [&](double b) { return std::abs(b) < infinity; };
+  LD xn = 0;
+  for (Index j = 0; j < n; ++j) xn = std::max(xn, std::abs(static_cast<LD>(x(j))));
+  LD gap = 0, gap_abs = 0, allowance = 0, residual_x = 0, residual_abs = 0;
+  const auto bound_of = [&](double lo, double hi, double mult) -> LD {
+    if (mult > 0 && present(hi)) return hi;
+    if (mult < 0 && present(lo)) return lo;
+    return 0;  // a multiplier on an absent bound is the Farkas check's business
+  };
+  for (Index k = 0; k < m; ++k) {
+    LD cx_abs = 0;
+    for (Index j = 0; j < n; ++j) cx_abs += std::abs(static_cast<LD>(p.C(k, j)) * x(j));
+    const LD term = static_cast<LD>(y(k)) * bound_of(p.lo(k), p.hi(k), y(k));
+    gap += term, gap_abs += std::abs(term);
+    allowance += std::abs(static_cast<LD>(y(k))) * tol * (1 + std::max(xn, cx_abs));
+    residual_abs += std::abs(static_cast<LD>(y(k))) * cx_abs;
+  }
+  for (Index j = 0; j < n; ++j) {
+    const LD term = static_cast<LD>(z(j)) * bound_of(p.xlo(j), p.xhi(j), z(j));
+    gap += term, gap_abs += std::abs(term);
+    allowance += std::abs(static_cast<LD>(z(j))) * tol * (1 + std::abs(static_cast<LD>(x(j))));
+    LD col = z(j);
+    for (Index k = 0; k < m; ++k) col += static_cast<LD>(p.C(k, j)) * y(k);
+    residual_x += col * x(j);
+    residual_abs += std::abs(static_cast<LD>(z(j)) * x(j));
+  }
+  const LD rounding = gamma_of(n + m + 2) * (gap_abs + residual_abs);
+  return -gap <= (allowance + std::abs(residual_x) + rounding) * (1 + 1e-6L);
+}
+
 // Two answers to the same problem: statuses that cannot both be right are an error, and for well-conditioned
 // strictly convex problems two certified answers must be the same point (the optimum is unique; an ε-KKT point lies
 // within about √(ε·cond)·P of it, where P = 1 + max(‖x‖, max_k (|C||x|)_k) is the largest of the certificate's
 // per-row primal scales: a row with huge entries makes P ≫ 1 + ‖x‖, and that row's own violation may be ε·P).
-void check_consistent(const Outcome& a, const Outcome& b, const Facts& f, double tol, const char* label) {
+void check_consistent(const qp::ProblemView& p, double infinity, const Outcome& a, const Outcome& b, const Facts& f,
+                      double tol, const char* label) {
   using qp::Status;
   const auto deterministic = [](Status s) { return s == Status::kInvalidInput || s == Status::kNonConvex; };
   if (deterministic(a.status) || deterministic(b.status)) {
     SW_FUZZ_CHECK(a.status == b.status, "%s: %s vs %s", label, name_of(a.status), name_of(b.status));
     return;
   }
-  const auto contradicts = [](Status s, Status t) {
-    return (s == Status::kSolved && (t == Status::kPrimalInfeasible || t == Status::kUnbounded)) ||
-           (s == Status::kPrimalInfeasible && t == Status::kUnbounded);
+  const auto contradicts = [&](const Outcome& s, const Outcome& t) {
+    if (s.status == Status::kSolved && t.status == Status::kPrimalInfeasible)
+      return !feasibility_undecidable(p, s.x, t.y, t.z, tol, infinity);
+    return (s.status == Status::kSolved && t.status == Status::kUnbounded) ||
+           (s.status == Status::kPrimalInfeasible && t.status == Status::kUnbounded);
   };
-  SW_FUZZ_CHECK(!contradicts(a.status, b.status) && !contradicts(b.status, a.status), "%s: %s vs %s", label,
+  SW_FUZZ_CHECK(!contradicts(a, b) && !contradicts(b, a), "%s: %s vs %s (beyond the certificates' tolerances)", label,
                 name_of(a.status), name_of(b.status));
   if (a.status == Status::kSolved && b.status == Status::kSolved && f.clearly_pd()) {
     const double cond = f.max_abs_eig / f.min_eig;
@@ -709,18 +753,23 @@ void run(const Decoded& d, SolverT& solver, const char* label) {
   const Outcome warm = solve_and_check(solver, p, f, true, label);
   // After a certified solve the warm start begins on the optimal active set: it must certify again (with the
   // automatic iteration limit; an artificial limit of a few iterations may stop either solve anywhere).
+  // The one exception: a problem whose feasibility is undecidable at the tolerance (feasibility_undecidable), where
+  // the warm solve may certify infeasibility just as rightly.
   if (cold.status == qp::Status::kSolved && d.settings.max_iterations == 0) {
-    SW_FUZZ_CHECK(warm.status == qp::Status::kSolved, "%s: cold solved, warm start from its active set gives %s", label,
-                  name_of(warm.status));
+    const bool excused = warm.status == qp::Status::kPrimalInfeasible &&
+                         feasibility_undecidable(p, cold.x, warm.y, warm.z, d.settings.kkt_tolerance, d.settings.infinity);
+    SW_FUZZ_CHECK(warm.status == qp::Status::kSolved || excused,
+                  "%s: cold solved, warm start from its active set gives %s", label, name_of(warm.status));
   }
-  check_consistent(cold, warm, f, d.settings.kkt_tolerance, label);
+  check_consistent(p, d.settings.infinity, cold, warm, f, d.settings.kkt_tolerance, label);
 
   {
     // The other instantiation (dynamic ↔ fixed; for the dynamic one a fresh solver) must agree.
     qp::DenseSolver dense(kMaxN, kMaxM, d.settings);
     const Facts fd = facts_of(p, d.settings, kMaxN, kMaxM);
     const Outcome other = solve_and_check(dense, p, fd, false, "dense cross-check");
-    if (!f.size_invalid) check_consistent(cold, other, f, d.settings.kkt_tolerance, "first solver vs fresh dense");
+    if (!f.size_invalid)
+      check_consistent(p, d.settings.infinity, cold, other, f, d.settings.kkt_tolerance, "first solver vs fresh dense");
   }
   if (d.perturbed_resolve) {
     // A neighbouring problem, warm-started from this one (the controller's tick to tick use).
@@ -731,7 +780,7 @@ void run(const Decoded& d, SolverT& solver, const char* label) {
     if (!f2.size_invalid) {
       qp::DenseSolver dense(kMaxN, kMaxM, d.settings);
       const Outcome ref = solve_and_check(dense, p2, f2, false, "perturbed cold dense");
-      check_consistent(next, ref, f2, d.settings.kkt_tolerance, "perturbed warm vs cold");
+      check_consistent(p2, d.settings.infinity, next, ref, f2, d.settings.kkt_tolerance, "perturbed warm vs cold");
     }
   }
 }
@@ -761,7 +810,29 @@ void dump(const Decoded& d) {
 
 }  // namespace
 
+// The exception of feasibility_undecidable excuses only what the certificates' tolerances allow: checked once per
+// process on two one-variable problems, 1 ≤ x ≤ u with the Farkas pair y = (−1 on x ≥ 1, +1 on x ≤ u).
+void self_check_undecidable() {
+  static const bool done = [] {
+    const auto excused = [](double u, double x_solved) {
+      const Eigen::MatrixXd H = Eigen::MatrixXd::Identity(1, 1), C = Eigen::MatrixXd::Ones(2, 1);
+      const VectorXd g = VectorXd::Zero(1), lo = (VectorXd(2) << 1.0, -1e20).finished(),
+                     hi = (VectorXd(2) << 1e20, u).finished(), xlo = VectorXd::Constant(1, -1e20),
+                     xhi = VectorXd::Constant(1, 1e20);
+      const qp::ProblemView p{H, g, C, lo, hi, xlo, xhi};
+      return feasibility_undecidable(p, VectorXd::Constant(1, x_solved), (VectorXd(2) << -1.0, 1.0).finished(),
+                                     VectorXd::Zero(1), 1e-9, 1e20);
+    };
+    SW_FUZZ_CHECK(!excused(0.0, 0.5), "feasibility_undecidable excuses x = 0.5 for 1 ≤ x ≤ 0 (gap -1)");
+    SW_FUZZ_CHECK(!excused(1.0 - 1e-6, 1.0), "feasibility_undecidable excuses a gap of 1e-6 at tolerance 1e-9");
+    SW_FUZZ_CHECK(excused(1.0 - 1e-10, 1.0), "feasibility_undecidable refuses a gap of 1e-10 at tolerance 1e-9");
+    return true;
+  }();
+  (void)done;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  self_check_undecidable();
   ByteReader in(data, size);
   const Decoded d = decode(in);
   dump(d);

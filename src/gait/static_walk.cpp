@@ -36,6 +36,20 @@ const char* phase_name(Phase p) noexcept {
   return "?";
 }
 
+const char* search_stop_name(SearchStop s) noexcept {
+  switch (s) {
+    case SearchStop::kNone:
+      return "none";
+    case SearchStop::kSearchLimit:
+      return "search-limit";
+    case SearchStop::kWorkspace:
+      return "workspace";
+    case SearchStop::kSigmaMin:
+      return "sigma-min";
+  }
+  return "?";
+}
+
 void GaitConfig::validate() const {
   using base::Range;
   constexpr std::string_view who = "GaitConfig";
@@ -101,6 +115,7 @@ void StaticWalk::reset(const GaitInput& in) noexcept {
   walking_ = false;
   halt_ = false;
   no_ground_ = false;
+  search_stop_ = SearchStop::kNone;
   leg_held_ = false;
   searching_ = false;
   swing_done_ = false;
@@ -509,17 +524,20 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
       const double depth = gc_.search_speed_m_s * (tau - T);
       const Vec3 p = swing_target_W_ - depth * swing_normal_W_;
       const Vec3 v = -gc_.search_speed_m_s * swing_normal_W_;
-      bool stop = depth > gc_.search_limit_m;
-      if (!stop) {
+      SearchStop stop = depth > gc_.search_limit_m ? SearchStop::kSearchLimit : SearchStop::kNone;
+      if (stop == SearchStop::kNone) {
         const model::JointVector q_prev = q_swing_ref_;
-        stop = !swing_joint_reference(in, p, v, Vec3::Zero()) ||
-               model_.jacobian_sigma_min(static_cast<Leg>(leg_), leg_vec(q_swing_ref_, leg_)) < gc_.sigma_min_stop_m;
-        if (stop)
+        if (!swing_joint_reference(in, p, v, Vec3::Zero()))
+          stop = SearchStop::kWorkspace;
+        else if (model_.jacobian_sigma_min(static_cast<Leg>(leg_), leg_vec(q_swing_ref_, leg_)) < gc_.sigma_min_stop_m)
+          stop = SearchStop::kSigmaMin;
+        if (stop != SearchStop::kNone)
           q_swing_ref_ = q_prev;  // hold the last good reference
         else
           swing_ref_W_ = p;
       }
-      if (stop) {
+      if (stop != SearchStop::kNone) {
+        search_stop_ = stop;
         // No ground: a defined event (the safety monitor decides), not a fall. The leg stays where it is, the
         // three stance legs hold the robot (its CoM is inside their support region), the walk ends.
         no_ground_ = true;

@@ -21,7 +21,7 @@ inline double deg(double d) { return d * std::numbers::pi / 180.0; }
 struct RunStats {
   double max_roll_rad = 0.0;
   double max_pitch_rad = 0.0;
-  double max_stance_slip_m = 0.0;  ///< largest foot_slip_m of a leg while the gait had it in stance
+  double max_stance_slip_m = 0.0;  ///< largest foot_slip_m of a leg while the gait had it in stance (any phase)
   double min_base_height_drop_m = 0.0;
   long ticks = 0;
   long not_ok_ticks = 0;
@@ -114,8 +114,10 @@ class ClosedLoop {
     s.max_roll_rad = std::max(s.max_roll_rad, std::abs(std::atan2(R(2, 1), R(2, 2))));
     s.max_pitch_rad = std::max(s.max_pitch_rad, std::abs(std::asin(std::clamp(-R(2, 0), -1.0, 1.0))));
     s.min_base_height_drop_m = std::max(s.min_base_height_drop_m, start_z_ - sim_.state().p_WB.z());
+    // Every leg the gait has in stance, in every phase: the three stance feet of a swing are where a slip on the
+    // walls shows first.
     for (model::Leg l : model::kAllLegs)
-      if (ctrl_.stance[static_cast<std::size_t>(l)] && gait_.phase() != Phase::kSwing)
+      if (ctrl_.stance[static_cast<std::size_t>(l)])
         s.max_stance_slip_m = std::max(s.max_stance_slip_m, sim_.foot_slip_m(l));
   }
 

@@ -443,15 +443,9 @@ BOOST_AUTO_TEST_CASE(no_ground_search_is_a_defined_event) {
     return r.walk.no_ground();
   }));
   const double stop_s = r.t - kDt - t_start;
-  // Stopped at the search limit, or earlier by the σ_min guard / workspace limit of Sec. 3.3.
-  BOOST_TEST(stop_s <= r.gc.t_swing_s + r.gc.search_limit_m / r.gc.search_speed_m_s + 2 * kDt);
-  if (stop_s < r.gc.t_swing_s + r.gc.search_limit_m / r.gc.search_speed_m_s - 2 * kDt) {
-    const Vec3 p_next = target - (last_depth + r.gc.search_speed_m_s * kDt) * Vec3::UnitZ();
-    Vec3 q_leg = r.ctrl.q_swing_ref.segment<3>(3 * leg);
-    const auto st = r.m.inverse_kinematics(static_cast<Leg>(leg), p_next - r.robot.base_W(), q_leg);
-    BOOST_TEST((st != model::HyqModel::IkStatus::kOk ||
-                r.m.jacobian_sigma_min(static_cast<Leg>(leg), q_leg) < r.gc.sigma_min_stop_m + 1e-3));
-  }
+  // With the defaults the search limit ends it (0.12 m), before the leg's reach or the σ_min guard would.
+  BOOST_TEST((r.walk.search_stop() == gait::SearchStop::kSearchLimit), gait::search_stop_name(r.walk.search_stop()));
+  BOOST_TEST(std::abs(stop_s - (r.gc.t_swing_s + r.gc.search_limit_m / r.gc.search_speed_m_s)) <= 2 * kDt);
   BOOST_TEST(r.walk.no_ground());
   BOOST_TEST(r.walk.counters().no_ground_events == 1u);
   BOOST_TEST(r.walk.counters().searches == 1u);
@@ -465,6 +459,62 @@ BOOST_AUTO_TEST_CASE(no_ground_search_is_a_defined_event) {
   BOOST_TEST(r.walk.no_ground());
   r.walk.reset(r.robot.input(r.t));
   BOOST_TEST(!r.walk.no_ground());
+}
+
+namespace {
+// A no-ground search with a search limit the leg can never reach: what ends it, and the last held reference.
+struct LongSearch {
+  gait::SearchStop stop = gait::SearchStop::kNone;
+  double held_sigma_min = 0.0;  ///< σ_min(J_foot) of the reference the leg holds
+  double next_sigma_min = 0.0;  ///< of the next search reference (−1 where the IK cannot reach it)
+  double depth_m = 0.0;         ///< how far along −n the held reference is
+};
+LongSearch long_search(double sigma_min_stop_m) {
+  gait::GaitConfig gc;
+  gc.search_limit_m = 1.0;
+  gc.sigma_min_stop_m = sigma_min_stop_m;
+  Rig r(gc);
+  r.robot.no_ground = true;
+  r.walk.walk(10.0);
+  LongSearch out;
+  BOOST_REQUIRE(r.run_until(12.0, [&] { return r.walk.phase() == Phase::kSwing; }));
+  const int leg = r.walk.swing_leg();
+  const Vec3 target = r.walk.swing_target_W();
+  BOOST_REQUIRE(r.run_until(40.0, [&] { return r.walk.no_ground(); }));
+  out.stop = r.walk.search_stop();
+  const Vec3 held = r.walk.swing_foot_reference_W();
+  out.depth_m = target.z() - held.z();
+  Vec3 q_leg = r.ctrl.q_swing_ref.segment<3>(3 * leg);
+  out.held_sigma_min = r.m.jacobian_sigma_min(static_cast<Leg>(leg), q_leg);
+  const Vec3 next = held - gc.search_speed_m_s * kDt * Vec3::UnitZ();
+  const auto st = r.m.inverse_kinematics(static_cast<Leg>(leg), next - r.robot.base_W(), q_leg);
+  out.next_sigma_min = st == model::HyqModel::IkStatus::kOk ? r.m.jacobian_sigma_min(static_cast<Leg>(leg), q_leg) : -1.0;
+  return out;
+}
+}  // namespace
+
+// Sec. 3.3 / SW-GAIT-010: the singularity guard ends a search that would straighten the knee: the held reference
+// is at or above the threshold, the next one below it although reachable. HyQ's knee position limit keeps σ_min(J_foot)
+// ≈ 0.054 m/rad at full reach, so the default guard (0.03) is a second line behind the IK's joint limits: a search
+// that is not limited ends at the reach (asserted), and a guard set above 0.054 ends it earlier (asserted).
+BOOST_AUTO_TEST_CASE(a_long_search_ends_at_the_sigma_min_guard) {
+  const gait::GaitConfig defaults;
+  const LongSearch reach = long_search(defaults.sigma_min_stop_m);
+  BOOST_TEST_MESSAGE("guard " << defaults.sigma_min_stop_m << ": " << gait::search_stop_name(reach.stop)
+                              << " at depth " << reach.depth_m << " m, sigma_min held " << reach.held_sigma_min);
+  BOOST_TEST((reach.stop == gait::SearchStop::kWorkspace), gait::search_stop_name(reach.stop));
+  BOOST_TEST(reach.next_sigma_min < 0.0);                            // the IK refused the next reference
+  BOOST_TEST(reach.held_sigma_min > defaults.sigma_min_stop_m);      // before the guard would have fired
+  BOOST_TEST(reach.depth_m > defaults.search_limit_m);               // the default limit ends searches earlier
+  constexpr double kGuard = 0.08;  // above the knee limit's σ_min
+  const LongSearch g = long_search(kGuard);
+  BOOST_TEST_MESSAGE("guard " << kGuard << ": " << gait::search_stop_name(g.stop) << " at depth " << g.depth_m
+                              << " m, sigma_min held " << g.held_sigma_min << ", next " << g.next_sigma_min);
+  BOOST_TEST((g.stop == gait::SearchStop::kSigmaMin), gait::search_stop_name(g.stop));
+  BOOST_TEST(g.held_sigma_min >= kGuard);
+  BOOST_TEST(g.next_sigma_min >= 0.0);  // reachable: the guard, not the reach, stopped it
+  BOOST_TEST(g.next_sigma_min < kGuard);
+  BOOST_TEST(g.depth_m < reach.depth_m);
 }
 
 // A halt is left with resume() only once the robot stands; the sequence then goes on with the next leg.

@@ -1,7 +1,7 @@
 // Closed-loop stands through the C ABI (harness::run_walk): the controller holds HyQ in the 50° groove (controller
 // μ 0.5, wall μ 1.0, torque limits and sensor noise on) and on flat ground for 5 s, and the ground-truth judge
-// passes every stand criterion. A walk request that the controller refuses (SW_ERR_NOT_READY before the gait is
-// composed in) is tolerated: the robot stands, and the distance criterion then fails, as it must.
+// passes every stand criterion. A walk request that the controller refuses (SW_ERR_NOT_READY) is a failed run: the
+// distance criterion fails, as it must.
 #define BOOST_TEST_MODULE harness_stand
 #define BOOST_TEST_DYN_LINK
 #include <boost/test/unit_test.hpp>
@@ -70,20 +70,30 @@ BOOST_AUTO_TEST_CASE(stands_5_s_on_flat_ground_through_the_abi) {
   expect_stand_holds(stand(harness::TerrainKind::kFlat, 5.0, 3), 5.0);
 }
 
-BOOST_AUTO_TEST_CASE(a_refused_walk_stands_and_fails_the_distance_criterion) {
-  const harness::RunResult r = stand(harness::TerrainKind::kGroove, 3.0, 4, 0.5);
-  if (r.walk_status == SW_OK) {
-    // The gait is composed in: the walk has started; nothing to check about the refusal.
-    BOOST_TEST_MESSAGE("sw_walk accepted: the controller has a gait");
-    return;
-  }
+// A walk the controller refuses is a failed run, not a crash or a hang: a safety configuration that reads every gyro
+// sample as out of range (max_gyro_rad_s 1e-6) latches the monitor's stop, sw_walk answers SW_ERR_NOT_READY to
+// every request (the harness asks once a second), and the judge fails the distance criterion.
+BOOST_AUTO_TEST_CASE(a_refused_walk_fails_the_distance_criterion) {
+  harness::RunOptions o;
+  o.terrain = harness::TerrainKind::kGroove;
+  o.distance_m = 0.5;
+  o.max_time_s = 3.0;
+  o.linger_s = 3.0;  // stay for the whole run after the safe stop: every request is refused
+  o.controller_yaml = "safety:\n  max_gyro_rad_s: 1.0e-6\n";
+  const harness::RunResult r = harness::run_walk(o);
   BOOST_TEST(r.walk_status == SW_ERR_NOT_READY);
   BOOST_TEST(!r.pass);
+  BOOST_TEST(r.judge.safe_stop);
   bool distance_failed = false;
+  bool distance_judged = false;
   for (const harness::Criterion& c : r.judge.criteria)
-    if (c.name == "distance") distance_failed = !c.pass;
+    if (c.name == "distance") {
+      distance_judged = true;
+      distance_failed = !c.pass;
+    }
+  BOOST_TEST(distance_judged);
   BOOST_TEST(distance_failed);
-  BOOST_TEST(!r.judge.fell);
+  BOOST_TEST(std::abs(r.judge.distance_m) < 0.05);
 }
 
 BOOST_AUTO_TEST_CASE(invalid_options_are_rejected_naming_the_value) {

@@ -8,6 +8,11 @@ if(STEEPWALK_BUILD_VERIFICATION)
                    --ctest ${CMAKE_CTEST_COMMAND})
   steepwalk_test_properties(spec_traceability REQS SW-SPEC-001 LABELS spec)
 endif()
+# The verdict over a run's results (scripts/test runs it after both builds' ctest): the checker's own self-test on
+# invented JUnit files (passed, failed in one build, did not run, skipped, no evidence).
+add_test(NAME spec_traceability_results_selftest
+         COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_traceability.py --self-test)
+steepwalk_test_properties(spec_traceability_results_selftest REQS SW-SPEC-002 LABELS spec)
 
 # The module graph of docs/architecture.md, on the link lines CMake configured and on every #include line of the
 # modules' files: dependencies point one way; the core never links or includes CGAL, FCL, MuJoCo or the simulator;

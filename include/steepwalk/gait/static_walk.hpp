@@ -35,6 +35,16 @@ enum class Phase : int { kStand = 0, kMoveCom = 1, kUnload = 2, kSwing = 3, kLoa
 /// "stand", "move-com", "unload", "swing", "load"; "?" otherwise.
 [[nodiscard]] const char* phase_name(Phase p) noexcept;
 
+/// Why the last searching motion ended without ground (Sec. 3.3; SW-GAIT-010).
+enum class SearchStop : int {
+  kNone = 0,         ///< no search has ended without ground since reset()
+  kSearchLimit = 1,  ///< the foot went search_limit_m along −n
+  kWorkspace = 2,    ///< the next reference was out of the leg's reach (IK failed)
+  kSigmaMin = 3,     ///< the next reference had σ_min(J_foot) < sigma_min_stop_m (near the straight knee)
+};
+/// "none", "search-limit", "workspace", "sigma-min"; "?" otherwise.
+[[nodiscard]] const char* search_stop_name(SearchStop s) noexcept;
+
 /// Running totals since construction or reset().
 struct GaitCounters {
   std::uint64_t steps = 0;             ///< completed steps (load finished)
@@ -97,6 +107,8 @@ class StaticWalk {
   [[nodiscard]] int swing_leg() const noexcept { return leg_; }
   /// Latched when a swing search ended without ground (until reset()).
   [[nodiscard]] bool no_ground() const noexcept { return no_ground_; }
+  /// What ended the search of the no-ground event (kNone while no_ground() is false).
+  [[nodiscard]] SearchStop search_stop() const noexcept { return search_stop_; }
   [[nodiscard]] bool walking() const noexcept { return walking_; }
   [[nodiscard]] bool halted() const noexcept { return halt_; }
   [[nodiscard]] double distance_target_m() const noexcept { return distance_target_; }
@@ -164,6 +176,7 @@ class StaticWalk {
   bool walking_ = false;
   bool halt_ = false;
   bool no_ground_ = false;
+  SearchStop search_stop_ = SearchStop::kNone;
   double distance_target_ = 0.0;
   double travelled_ = 0.0;
   Vec3 walk_origin_W_ = Vec3::Zero();
