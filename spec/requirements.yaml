@@ -527,6 +527,29 @@ requirements:
       test — verification_qp_cgal_exact, case qp_cgal/maros_meszaros_small_objective (prints each problem's exact
       and computed objective; fails if fewer than 20 problems were compared)
     tests: [verification_qp_cgal_exact]
+  - id: SW-VER-010
+    statement: >-
+      The support geometry the walk decides with (include/steepwalk/gait/support_geometry.hpp: projection on the plane
+      orthogonal to gravity, orientation, the largest edge, strict point-in-polygon, the signed distance to the nearest
+      edge, margin ≥ d) is one text compiled on double in the core and on CGAL's exact number types in verification/.
+      On random and near-degenerate stances (nearly collinear feet, coordinates up to 1e8 m and triangles down to
+      1e-8 m, feet at different heights on 30–65° groove walls) the double margin is within ε(p) = γ₁₀·max_i |p − v_i|
+      of the exact one (so inside/outside agree whenever the exact margin exceeds ε), the exact sqrt-free predicates
+      agree with the exact margin, the largest edge is the exact one unless the candidates are within γ₄ relative,
+      and the core's SupportRegion::inside_margin on projected regions obeys the same bound.
+    source: "issue 14 §2 (exact geometry with CGAL, written once, templated on the scalar); paper Sec. 3.1"
+    verification: >-
+      test: verification_support_geometry_exact (RapidCheck, seed and case count printed; the bound's derivation in
+      the test's header; the largest observed error as a fraction of the bound printed and ≤ 1)
+    tests: [verification_support_geometry_exact]
+  - id: SW-VER-011
+    statement: >-
+      The CoM target of Fig. 10 (distance d from the midpoint of the support triangle's largest edge, towards the
+      opposite foot) computed on double is within ε_t = γ₁₀·(‖a‖ + ‖b‖ + d) per coordinate of the exact target (exact
+      real algebraic arithmetic), and its exact distance from the largest edge's line is d within 2ε_t.
+    source: "issue 14 §2; paper Sec. 3.1, Fig. 10"
+    verification: "test: verification_support_geometry_exact the_com_target_is_the_exact_one_within_the_rounding_bound"
+    tests: [verification_support_geometry_exact]
 
   # Build structure (lead)
   - id: SW-BUILD-003
@@ -2229,6 +2252,17 @@ requirements:
     source: "paper Sec. 3.3 (stepL = stepLoff forward w.r.t. the hip); docs/gait.md, Height on a slope"
     verification: "test: gait_unit swing_target_is_step_length_from_below_the_hip_on_a_slope (foothold stepLoff·cos θ ahead of the hip horizontally, on the plane; the hip's own t-coordinate would be > 0.1 m further); harness_accept_uphill15"
     tests: [gait_unit, harness_accept_uphill15]
+  - id: SW-GAIT-030
+    statement: >-
+      The gait's plane geometry — the CoM target d from the largest edge's midpoint of the projected support triangle
+      (StepPlanner) and the support region's inside margin (SupportRegion::inside_margin) — is computed by the
+      scalar-generic functions of support_geometry.hpp instantiated on double, the same text verification/ compiles on
+      exact numbers (SW-VER-010).
+    source: "issue 14 §2 (written once, templated on the scalar)"
+    verification: >-
+      test: verification_support_geometry_exact checks the core's compiled inside_margin against the exact text;
+      gait_support_region and gait_unit check the margins and targets the walk uses
+    tests: [verification_support_geometry_exact, gait_support_region, gait_unit]
   - id: SW-GAIT-022
     statement: >-
       No tick carries a whole step plan. The Sec. 3.1 plan of a step (support region by iterative projection, the

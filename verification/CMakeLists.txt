@@ -1,6 +1,6 @@
 # verification/: exact-arithmetic (CGAL) cross-checks; the only place CGAL (and FCL, for the collision checks to come) may
 # be linked.
-find_package(CGAL REQUIRED)
+find_package(CGAL REQUIRED COMPONENTS Core)
 
 # SW-VER-001..003: the QP solver against CGAL's exact rational QP solver — random small integer problems (cold and
 # warm starts) and the Maros–Mészáros problems with m <= 600. All CGAL code lives in this one translation unit
@@ -11,3 +11,13 @@ steepwalk_add_test(verification_qp_cgal_exact
   REQS SW-VER-001 SW-VER-002 SW-VER-003
   LABELS verification
   ENV "RC_PARAMS=seed=20261214 max_success=2000")
+
+# SW-VER-010/011: the support geometry (include/steepwalk/gait/support_geometry.hpp) on CGAL's exact number types
+# (rationals for the predicates, exact algebraic numbers via CGAL_Core for the margins and the CoM target) against
+# the same text on double and the core's compiled SupportRegion::inside_margin.
+steepwalk_add_test(verification_support_geometry_exact
+  SOURCES geometry/support_geometry_exact_test.cpp
+  LIBS steepwalk::gait steepwalk_testing CGAL::CGAL CGAL::CGAL_Core
+  REQS SW-VER-010 SW-VER-011 SW-GAIT-030
+  LABELS verification
+  ENV "RC_PARAMS=seed=20261222 max_success=3000")

@@ -1,6 +1,8 @@
 // Step planning in bounded slices (step_planner.hpp; SW-GAIT-022; the algorithms are Sec. 3.1's, docs/gait.md).
 #include <steepwalk/gait/step_planner.hpp>
 
+#include <steepwalk/gait/support_geometry.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -138,26 +140,14 @@ void StepPlanner::place_target() noexcept {
     return;
   }
   // Fig. 10 / Sec. 3.1: d from the midpoint of the largest edge of the support triangle P_xy T (the three contact
-  // points projected on the horizontal plane), along that edge's inward normal (docs/gait.md).
-  int best = 0;
-  double best_len = -1.0;
-  for (int i = 0; i < 3; ++i) {
-    const double len =
-        (contacts_[static_cast<std::size_t>((i + 1) % 3)].p_W - contacts_[static_cast<std::size_t>(i)].p_W)
-            .head<2>()
-            .norm();
-    if (len > best_len) {
-      best_len = len;
-      best = i;
-    }
-  }
-  const Vec2 a = contacts_[static_cast<std::size_t>(best)].p_W.head<2>();
-  const Vec2 b = contacts_[static_cast<std::size_t>((best + 1) % 3)].p_W.head<2>();
-  const Vec2 opposite = contacts_[static_cast<std::size_t>((best + 2) % 3)].p_W.head<2>();
-  const Vec2 e = (b - a) / std::max(best_len, 1e-12);
-  Vec2 inward(-e.y(), e.x());
-  if (inward.dot(opposite - a) < 0.0) inward = -inward;
-  target_ = 0.5 * (a + b) + gc_.stability_margin_m * inward;
+  // points projected on the plane orthogonal to gravity), along that edge's inward normal (docs/gait.md); the
+  // geometry of support_geometry.hpp (SW-GAIT-030), which verification/ rechecks exactly.
+  std::array<geometry::Point2<double>, 3> tri{};
+  for (std::size_t i = 0; i < 3; ++i)
+    tri[i] = geometry::project(geometry::Point3<double>{contacts_[i].p_W.x(), contacts_[i].p_W.y(), contacts_[i].p_W.z()});
+  const geometry::Point2<double> t =
+      geometry::com_target(tri, gc_.stability_margin_m, [](double x) { return std::sqrt(x); });
+  target_ = Vec2(t.x, t.y);
   centre_ = region.centroid();
   // A narrow region: walk the target towards the centroid until it is region_margin_m inside (or at it).
   for (int k = 0; k < 40 && region.inside_margin(target_) < gc_.region_margin_m; ++k) target_ += 0.25 * (centre_ - target_);

@@ -1,6 +1,8 @@
 // Bretl & Lall's iterative projection of the static-equilibrium region (support_region.hpp).
 #include <steepwalk/gait/support_region.hpp>
 
+#include <steepwalk/gait/support_geometry.hpp>
+
 #include <steepwalk/control/grf_optimizer.hpp>
 
 #include <Eigen/Geometry>
@@ -214,18 +216,13 @@ double polygon_area(const std::array<Vec2, kMaxRegionVertices>& v, int n) noexce
 }  // namespace
 
 double SupportRegion::inside_margin(const Vec2& p) const noexcept {
-  double margin = std::numeric_limits<double>::infinity();
-  int edges = 0;
-  for (int i = 0; i < num_vertices; ++i) {
-    const Vec2& a = vertex[static_cast<std::size_t>(i)];
-    const Vec2& b = vertex[static_cast<std::size_t>((i + 1) % num_vertices)];
-    const Vec2 e = b - a;
-    const double len = e.norm();
-    if (len < 1e-9) continue;
-    ++edges;
-    margin = std::min(margin, cross2(e, p - a) / len);  // CCW: interior on the left
-  }
-  return edges >= 3 ? margin : -std::numeric_limits<double>::infinity();
+  // SW-GAIT-030: the margin of support_geometry.hpp, the text verification/ compiles on CGAL's exact numbers.
+  std::array<geometry::Point2<double>, kMaxRegionVertices> v{};
+  const int n = std::clamp(num_vertices, 0, kMaxRegionVertices);
+  for (int i = 0; i < n; ++i)
+    v[static_cast<std::size_t>(i)] = {vertex[static_cast<std::size_t>(i)].x(), vertex[static_cast<std::size_t>(i)].y()};
+  return geometry::margin(v.data(), n, geometry::Point2<double>{p.x(), p.y()}, kMinRegionEdgeLength2,
+                          [](double x) { return std::sqrt(x); }, -std::numeric_limits<double>::infinity());
 }
 
 Vec2 SupportRegion::centroid() const noexcept {

@@ -30,6 +30,8 @@ using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 
 inline constexpr int kMaxRegionVertices = 32;
+/// Edges of a region polygon at most this long squared (m²) are skipped by its margins (repeated vertices).
+inline constexpr double kMinRegionEdgeLength2 = 1e-18;
 
 /// One stance contact of the region problem. All vectors in W.
 struct RegionContact {
@@ -63,7 +65,7 @@ struct SupportRegion {
   LpStatus last_lp_status = LpStatus::kOptimal;
 
   /// Signed distance of p from the boundary (m): > 0 inside, the smallest distance to an edge line. −∞ when
-  /// fewer than 3 distinct vertices.
+  /// fewer than 3 edges longer than 1e-9 m (geometry::margin, SW-GAIT-030).
   [[nodiscard]] double inside_margin(const Vec2& p) const noexcept;
   /// Area centroid (m); the vertex mean for a degenerate polygon.
   [[nodiscard]] Vec2 centroid() const noexcept;
