@@ -550,6 +550,29 @@ requirements:
     source: "issue 14 §2; paper Sec. 3.1, Fig. 10"
     verification: "test: verification_support_geometry_exact the_com_target_is_the_exact_one_within_the_rounding_bound"
     tests: [verification_support_geometry_exact]
+  - id: SW-VER-012
+    statement: >-
+      Every move-CoM target of the acceptance walks (their plans.csv) is rechecked with exact arithmetic: the projected
+      stance triangle is not degenerate, the target is strictly inside it and inside its support region, each with at
+      least the margin the planner claims up to the double margin's rounding bound ε (SW-VER-010).
+    source: "issue 14 §2"
+    verification: >-
+      test: verification_acceptance_exact every_move_com_target_is_inside_with_its_claimed_margin (runs after the
+      acceptance walks, ctest fixture acceptance_logs; prints per walk the targets and the smallest claimed margins)
+    tests: [verification_acceptance_exact]
+  - id: SW-VER-013
+    statement: >-
+      Every certified force of the acceptance walks (their grf.bin) is rechecked exactly on the logged numbers: each
+      friction-pyramid and normal-force row holds within its certificate's tolerance (violation ≤ kkt_tolerance ·
+      (1 + max(‖f‖∞, (|C||f|)_k))), and the forces that hold every row with no tolerance are counted. Each comparison
+      is decided by a double evaluation with a rigorous rounding bound, or in rationals (CGAL::Gmpq) when that bound
+      does not decide it.
+    source: "issue 14 §2"
+    verification: >-
+      test: verification_acceptance_exact every_certified_force_is_inside_its_pyramid_and_bounds (prints per walk the
+      forces checked, strictly inside, within the tolerance only, the worst violation as a fraction of the tolerance,
+      and the comparisons decided in rationals)
+    tests: [verification_acceptance_exact]
 
   # Build structure (lead)
   - id: SW-BUILD-003
@@ -1215,6 +1238,28 @@ requirements:
       test — abi_misuse create_from_yaml_text (a good document, NULL and "", an out-of-range value with the message
       compared in full, a syntax error, a NULL error buffer; sw_abi_version() == SW_ABI_VERSION)
     tests: [abi_misuse]
+  - id: SW-ABI-040
+    statement: >-
+      sw_get_grf_record (additive, same SW_ABI_VERSION) gives the GRF QP of the last controlled tick as certified:
+      per contact its leg, force, normal, the pyramid's tangents, μ' of the rows, the pyramid kind, the normal-force
+      bounds, and the certificate's tolerance and residual; the forces are the telemetry's grf_des_W. Real-time
+      safe (no allocation), SW_ERR_INVALID_ARGUMENT for NULL.
+    source: "issue 14 §2 (every certified force checked exactly on the logged numbers)"
+    verification: >-
+      test: abi_misuse the_grf_record_is_the_certified_qp_of_the_tick (a stand: four contacts, forces = telemetry,
+      unit orthogonal tangents, μ' = μ, bounds), step_allocates_nothing, null_pointers_everywhere;
+      verification_acceptance_exact rechecks every record of the acceptance walks
+    tests: [abi_misuse, verification_acceptance_exact]
+  - id: SW-ABI-041
+    statement: >-
+      sw_get_step_plan (additive) gives the latest move-CoM target with its sequence number (0 before the first), the
+      swing leg, the three stance legs and contact points it was planned from, the target, d, the claimed triangle
+      and region margins and the region polygon. Real-time safe, SW_ERR_INVALID_ARGUMENT for NULL.
+    source: "issue 14 §2 (every move-CoM target rechecked from the controller's log)"
+    verification: >-
+      test: abi_misuse (sequence 0 before a walk, NULL, no allocation); harness_stand
+      a_walk_logs_every_target_and_every_grf_record (sequence 1, 2, …; stance legs; d; margins)
+    tests: [abi_misuse, harness_stand]
 
   - id: SW-ABI-010
     statement: >-
@@ -2087,6 +2132,17 @@ requirements:
       test: harness_accept_groove60-limits-on, harness_accept_groove50-lever assert the failing criteria and the
       fault bits that make them (the non-OK ticks by cause)
     tests: [harness_accept_groove60-limits-on, harness_accept_groove50-lever]
+  - id: SW-HARN-016
+    statement: >-
+      With an output directory a run writes plans.csv (one row per move-CoM target, %.17g) and, with
+      RunOptions::grf_log, grf.bin (every controlled tick's GRF record: forces per tick, the rows of a leg whenever
+      they change; format in certificate_log.hpp); harness::read_plans and read_grf_log read them back bit for bit and
+      refuse a truncated or foreign file naming the file and the line or byte offset. The acceptance walks write both.
+    source: "issue 14 §2 (the acceptance walks' logs)"
+    verification: >-
+      test: harness_unit certificate_logs_round_trip_and_refuse_damage; harness_stand
+      a_walk_logs_every_target_and_every_grf_record
+    tests: [harness_unit, harness_stand]
 
   # Requirements of helper "walk3" (issue 5 §3: the failing groove acceptance scenarios), to be merged into
   # spec/requirements.yaml by the lead.
@@ -2263,6 +2319,17 @@ requirements:
       test: verification_support_geometry_exact checks the core's compiled inside_margin against the exact text;
       gait_support_region and gait_unit check the margins and targets the walk uses
     tests: [verification_support_geometry_exact, gait_support_region, gait_unit]
+  - id: SW-GAIT-031
+    statement: >-
+      Each step's plan records what its move-CoM target was chosen from and what is claimed for it: the three stance
+      contact points (the legs other than the swing leg, in leg order), the target, its margin inside their
+      projected triangle and inside the support region (geometry::margin, SW-GAIT-030), exposed as
+      StaticWalk::last_plan() with a sequence number counting the targets.
+    source: "issue 14 §2"
+    verification: >-
+      test: harness_stand a_walk_logs_every_target_and_every_grf_record; verification_acceptance_exact rechecks every
+      claim of the acceptance walks exactly
+    tests: [harness_stand, verification_acceptance_exact]
   - id: SW-GAIT-022
     statement: >-
       No tick carries a whole step plan. The Sec. 3.1 plan of a step (support region by iterative projection, the

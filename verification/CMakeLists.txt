@@ -21,3 +21,16 @@ steepwalk_add_test(verification_support_geometry_exact
   REQS SW-VER-010 SW-VER-011 SW-GAIT-030
   LABELS verification
   ENV "RC_PARAMS=seed=20261222 max_success=3000")
+
+# SW-VER-012/013: every move-CoM target and every certified force of the acceptance walks, rechecked exactly from
+# their logs (plans.csv, grf.bin in tests/harness/acceptance's acceptance-out/), after the walks (fixture).
+if(STEEPWALK_BUILD_RELEASE_ONLY_TESTS AND TARGET steepwalk_harness)
+  steepwalk_add_test(verification_acceptance_exact
+    SOURCES acceptance/acceptance_exact_test.cpp
+    LIBS steepwalk::gait steepwalk::harness steepwalk_testing CGAL::CGAL
+    ARGS -- ${PROJECT_BINARY_DIR}/tests/harness/acceptance/acceptance-out
+    REQS SW-VER-012 SW-VER-013 SW-ABI-040 SW-GAIT-031
+    LABELS verification acceptance
+    TIMEOUT 900)
+  set_tests_properties(verification_acceptance_exact PROPERTIES FIXTURES_REQUIRED acceptance_logs)
+endif()

@@ -5,8 +5,8 @@
  * Plain C with no dependencies: a simulator may include it for its types alone. The functions are implemented by
  * the shared library steepwalk::steepwalk (libsteepwalk.so.1), which exports only `sw_*` symbols.
  *
- * Threads and real time: sw_step, sw_get_telemetry, sw_get_telemetry_ext, sw_get_counters, sw_set_terrain, sw_walk,
- * sw_estop and sw_clear_faults are real-time safe (no allocation, no locks, no system calls, bounded time) and
+ * Threads and real time: sw_step, sw_get_telemetry, sw_get_telemetry_ext, sw_get_counters, sw_get_grf_record,
+ * sw_get_step_plan, sw_set_terrain, sw_walk, sw_estop and sw_clear_faults are real-time safe (no allocation, no locks, no system calls, bounded time) and
  * must all be called from one thread, the control thread (the controller is not internally synchronised).
  * sw_create and sw_destroy allocate and may read a file: call them outside the control loop. sw_abi_version,
  * sw_status_name, sw_phase_name and sw_fault_name are pure and may be called from any thread.
@@ -132,6 +132,43 @@ typedef struct sw_telemetry_ext {
   double time_s;              /**< sensor time of the last accepted sw_step */
 } sw_telemetry_ext;
 
+/** The GRF QP of the last controlled tick as it was certified (SW-ABI-040): every contact's force and the rows it
+ * was certified against (friction pyramid |f·t_k| <= mu_row (f·n), k = 1, 2; f_min <= f·n <= f_max), so that a
+ * verifier can recheck each force on these numbers. On the ticks between reduced-rate WBC updates: the last solve. */
+typedef struct sw_grf_record {
+  int32_t certified;        /**< the applied forces are this QP's certified answer (not a fallback) */
+  int32_t num_contacts;     /**< 0..4 */
+  int32_t leg[4];           /**< leg of each contact (LF, RF, LH, RH = 0..3); -1 beyond num_contacts */
+  double force_W[4][3];     /**< the QP's forces, N */
+  double normal_W[4][3];    /**< the surface normals of the rows */
+  double tangent1_W[4][3];  /**< the pyramid's tangents (t1 along the walking direction, t2 = n x t1) */
+  double tangent2_W[4][3];
+  double mu_row[4];         /**< mu' of the pyramid rows (mu, or mu / sqrt 2 for the inscribed pyramid) */
+  double f_min_N[4];        /**< normal-force bounds of the rows, N */
+  double f_max_N[4];
+  int32_t diamond;          /**< 1: the diamond pyramid |f·t1| + |f·t2| <= mu_row (f·n); 0: the square one above */
+  double kkt_tolerance;     /**< the tolerance the certificate holds to (row violation <= tol (1 + max(|f|, |C||f|))) */
+  double kkt_residual;      /**< the certificate's residual of this answer */
+} sw_grf_record;
+
+/** The latest move-CoM target of the static walk and what it was planned from (SW-ABI-041): the three stance
+ * contact points, the target, the support region, and the margins the planner claims for the target. sequence
+ * counts the targets since sw_create (0: none yet); a host that logs the record when sequence changes logs every
+ * target. */
+typedef struct sw_step_plan {
+  uint64_t sequence;
+  int32_t swing_leg;             /**< the leg the target prepares to lift */
+  int32_t stance_leg[3];
+  double stance_p_W[3][3];       /**< contact points (foot centre - r n), m */
+  double com_target_W[3];        /**< the target (z: the reach-limited height) */
+  double stability_margin_m;     /**< d of Fig. 10 (configuration) */
+  double triangle_margin_m;      /**< claimed: the target's distance inside the projected stance triangle */
+  double region_margin_m;        /**< claimed: its distance inside the support region (-inf: no region) */
+  int32_t region_valid;
+  int32_t num_region_vertices;   /**< 0..32 */
+  double region_vertex_xy[32][2]; /**< the support region, counter-clockwise, m */
+} sw_step_plan;
+
 typedef struct sw_controller sw_controller;
 
 int32_t sw_abi_version(void);
@@ -162,6 +199,10 @@ int32_t sw_get_telemetry_ext(const sw_controller* c, sw_telemetry_ext* out);
 /** As sw_create, from the configuration's text (a YAML document; NULL or "" the defaults): a host that builds its
  * configuration in memory writes no file. */
 sw_controller* sw_create_from_yaml(const char* config_yaml, char* error, size_t error_len);
+/** The GRF QP of the last controlled tick (sw_grf_record). Real-time safe. */
+int32_t sw_get_grf_record(const sw_controller* c, sw_grf_record* out);
+/** The latest move-CoM target and its plan (sw_step_plan). Real-time safe. */
+int32_t sw_get_step_plan(const sw_controller* c, sw_step_plan* out);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -13,6 +13,8 @@
 #include <string_view>
 
 namespace tick = steepwalk::tick;
+namespace control = steepwalk::control;
+namespace gait = steepwalk::gait;
 
 // The C types mirror the tick's: same values, same field order (checked here so that an edit of one breaks the build).
 static_assert(static_cast<int>(tick::Status::kInvalidArgument) == SW_ERR_INVALID_ARGUMENT &&
@@ -54,6 +56,10 @@ void copy(std::array<T, N>& to, const T (&from)[N]) noexcept {
 template <class T, std::size_t N>
 void copy(T (&to)[N], const std::array<T, N>& from) noexcept {
   std::copy(from.begin(), from.end(), to);
+}
+
+void copy(double (&to)[3], const Eigen::Vector3d& from) noexcept {
+  for (int i = 0; i < 3; ++i) to[i] = from[i];
 }
 
 void to_c(const tick::Command& c, sw_command& out) noexcept {
@@ -163,6 +169,62 @@ int32_t sw_get_telemetry_ext(const sw_controller* c, sw_telemetry_ext* out) {
   copy(out->base_rpy_rad, t.base_rpy_rad());
   copy(out->swing_foot_des_W, t.swing_foot_des_W);
   out->time_s = t.time_s;
+  return SW_OK;
+}
+
+int32_t sw_get_grf_record(const sw_controller* c, sw_grf_record* out) {
+  if (c == nullptr || out == nullptr) return SW_ERR_INVALID_ARGUMENT;
+  *out = sw_grf_record{};
+  const control::WholeBodyController& wbc = c->data.controller();
+  const control::GrfOptimizer& grf = wbc.grf_optimizer();
+  const control::GrfScene& scene = wbc.grf_scene();
+  const control::GrfResult& r = grf.result();
+  out->certified = r.certified && !c->data.control_output().fallback ? 1 : 0;
+  out->num_contacts = scene.num_contacts;
+  for (int i = 0; i < 4; ++i) {
+    const std::size_t u = static_cast<std::size_t>(i);
+    out->leg[u] = wbc.grf_scene_leg(i);
+    if (i >= scene.num_contacts) continue;
+    const control::GrfContact& k = scene.contacts[u];
+    copy(out->force_W[u], r.force_W[u]);
+    copy(out->normal_W[u], k.normal_W);
+    copy(out->tangent1_W[u], grf.t1(i));
+    copy(out->tangent2_W[u], grf.t2(i));
+    out->mu_row[u] = grf.mu_effective(i);
+    out->f_min_N[u] = k.f_min_N;
+    out->f_max_N[u] = k.f_max_N;
+  }
+  out->diamond = grf.settings().friction_pyramid == control::FrictionPyramid::kDiamond ? 1 : 0;
+  out->kkt_tolerance = grf.settings().qp_kkt_tolerance;
+  out->kkt_residual = r.kkt_residual;
+  return SW_OK;
+}
+
+int32_t sw_get_step_plan(const sw_controller* c, sw_step_plan* out) {
+  if (c == nullptr || out == nullptr) return SW_ERR_INVALID_ARGUMENT;
+  *out = sw_step_plan{};
+  const gait::StaticWalk& g = c->data.gait();
+  const gait::StepPlan& p = g.last_plan();
+  out->sequence = g.plan_sequence();
+  if (out->sequence == 0) {
+    out->swing_leg = -1;
+    return SW_OK;
+  }
+  out->swing_leg = static_cast<int32_t>(p.leg);
+  for (std::size_t k = 0; k < 3; ++k) {
+    out->stance_leg[k] = p.stance_leg[k];
+    copy(out->stance_p_W[k], p.stance_p_W[k]);
+  }
+  copy(out->com_target_W, Eigen::Vector3d(p.com_target_W.x(), p.com_target_W.y(), p.height));
+  out->stability_margin_m = c->model.config().gait.stability_margin_m;
+  out->triangle_margin_m = p.triangle_margin_m;
+  out->region_margin_m = p.region_margin_m;
+  out->region_valid = p.region.valid ? 1 : 0;
+  out->num_region_vertices = p.region.num_vertices;
+  for (int i = 0; i < p.region.num_vertices && i < 32; ++i) {
+    out->region_vertex_xy[i][0] = p.region.vertex[static_cast<std::size_t>(i)].x();
+    out->region_vertex_xy[i][1] = p.region.vertex[static_cast<std::size_t>(i)].y();
+  }
   return SW_OK;
 }
 

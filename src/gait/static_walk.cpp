@@ -251,6 +251,8 @@ void StaticWalk::start_step(const GaitInput& in) noexcept {
   }
   const StepPlan& plan = planner_.plan();
   use_plan(plan);
+  last_plan_ = plan;  // SW-GAIT-031: the record of the target this step moves to
+  ++plan_sequence_;
   count_height(plan.height_outcome);
   com_target_W_ = Vec3(plan.com_target_W.x(), plan.com_target_W.y(), plan.height);
   planner_.cancel();

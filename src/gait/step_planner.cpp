@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace steepwalk::gait {
 namespace {
@@ -132,6 +133,24 @@ void StepPlanner::begin(const GaitInput& in, Leg leg, double z, const Vec3& head
   stage_ = Stage::kRegion;
 }
 
+void StepPlanner::claim_margins() noexcept {
+  std::array<geometry::Point2<double>, 3> tri{};
+  int c = 0;
+  for (int l = 0; l < model::kNumLegs; ++l) {
+    if (l == static_cast<int>(plan_.leg)) continue;
+    const std::size_t k = static_cast<std::size_t>(c++);
+    plan_.stance_leg[k] = l;
+    plan_.stance_p_W[k] = contacts_[k].p_W;
+    tri[k] = geometry::project(geometry::Point3<double>{contacts_[k].p_W.x(), contacts_[k].p_W.y(), contacts_[k].p_W.z()});
+  }
+  const std::array<geometry::Point2<double>, 3> ccw = geometry::counter_clockwise(tri);
+  plan_.triangle_margin_m =
+      geometry::margin(ccw.data(), 3, geometry::Point2<double>{target_.x(), target_.y()}, kMinRegionEdgeLength2,
+                       [](double x) { return std::sqrt(x); }, -std::numeric_limits<double>::infinity());
+  plan_.region_margin_m = plan_.region.valid ? plan_.region.inside_margin(target_)
+                                             : -std::numeric_limits<double>::infinity();
+}
+
 void StepPlanner::place_target() noexcept {
   plan_.region = projection_.region();
   const SupportRegion& region = plan_.region;
@@ -202,6 +221,7 @@ bool StepPlanner::step() noexcept {
         return true;
       }
       plan_.com_target_W = Vec3(target_.x(), target_.y(), z_);
+      claim_margins();
       // Moving the CoM over the next support triangle stretches the legs it moves away from (uphill: the hind
       // ones): lower it if a stance leg (all four: the swing leg still carries load until the unload) would lose
       // its margin.

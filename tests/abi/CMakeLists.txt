@@ -31,7 +31,7 @@ steepwalk_add_test(abi_misuse
   SOURCES abi_misuse_test.cpp
   LIBS steepwalk::steepwalk steepwalk::control steepwalk_testing
   REQS SW-ABI-003 SW-ABI-004 SW-ABI-005 SW-ABI-006 SW-ABI-007 SW-ABI-008 SW-ABI-009 SW-ABI-010 SW-ABI-011 SW-ABI-120
-       SW-ABI-031 SW-TICK-001 SW-TICK-002 SW-PERF-001
+       SW-ABI-031 SW-ABI-040 SW-ABI-041 SW-TICK-001 SW-TICK-002 SW-PERF-001
   LABELS abi unit realtime
   TIMEOUT 300)
 target_include_directories(abi_misuse PRIVATE ${PROJECT_SOURCE_DIR}/tests/control)

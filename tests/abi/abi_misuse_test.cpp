@@ -9,6 +9,8 @@
 
 #include <steepwalk/steepwalk.h>
 
+#include <Eigen/Core>
+
 #include "alloc_guard.hpp"
 
 #include <cmath>
@@ -153,12 +155,18 @@ BOOST_AUTO_TEST_CASE(null_pointers_everywhere) {
   BOOST_TEST(sw_get_counters(nullptr, nullptr) == SW_ERR_INVALID_ARGUMENT);
   BOOST_TEST(sw_estop(nullptr) == SW_ERR_INVALID_ARGUMENT);
   BOOST_TEST(sw_clear_faults(nullptr) == SW_ERR_INVALID_ARGUMENT);
+  sw_grf_record grf;
+  sw_step_plan plan;
+  BOOST_TEST(sw_get_grf_record(nullptr, &grf) == SW_ERR_INVALID_ARGUMENT);
+  BOOST_TEST(sw_get_step_plan(nullptr, &plan) == SW_ERR_INVALID_ARGUMENT);
   sw_destroy(nullptr);
 
   Fixture f;
   BOOST_TEST(sw_get_telemetry(f.c, nullptr) == SW_ERR_INVALID_ARGUMENT);
   BOOST_TEST(sw_get_telemetry_ext(f.c, nullptr) == SW_ERR_INVALID_ARGUMENT);
   BOOST_TEST(sw_get_counters(f.c, nullptr) == SW_ERR_INVALID_ARGUMENT);
+  BOOST_TEST(sw_get_grf_record(f.c, nullptr) == SW_ERR_INVALID_ARGUMENT);
+  BOOST_TEST(sw_get_step_plan(f.c, nullptr) == SW_ERR_INVALID_ARGUMENT);
   f.ready();
   BOOST_TEST(sw_step(f.c, &f.robot.next(), nullptr) == SW_ERR_INVALID_ARGUMENT);
   poison(out);
@@ -390,6 +398,46 @@ BOOST_AUTO_TEST_CASE(model_torque_limit_key_and_its_bad_values) {
   BOOST_TEST(any_below);  // the stand pose is not at every joint's best lever angle
 }
 
+// SW-ABI-040/041: the GRF record of a stand is the QP the telemetry's forces came from: four contacts of the four
+// legs, the applied forces, unit tangents orthogonal to unit normals, μ' = μ (circumscribed pyramid, the default),
+// the bounds and the certificate's tolerance; no step plan before a walk.
+BOOST_AUTO_TEST_CASE(the_grf_record_is_the_certified_qp_of_the_tick) {
+  Fixture f;
+  f.ready();
+  sw_grf_record g;
+  sw_telemetry tel;
+  sw_step_plan plan;
+  BOOST_REQUIRE(sw_get_grf_record(f.c, &g) == SW_OK);
+  BOOST_REQUIRE(sw_get_telemetry(f.c, &tel) == SW_OK);
+  BOOST_REQUIRE(sw_get_step_plan(f.c, &plan) == SW_OK);
+  BOOST_TEST(plan.sequence == 0u);
+  BOOST_TEST(plan.swing_leg == -1);
+  BOOST_TEST(g.certified == 1);
+  BOOST_TEST(g.num_contacts == 4);
+  BOOST_TEST(g.kkt_tolerance == 1e-9);
+  BOOST_TEST(g.kkt_residual <= g.kkt_tolerance);
+  const sw_terrain t = f.robot.terrain();
+  for (int i = 0; i < 4; ++i) {
+    BOOST_TEST_CONTEXT("contact " << i) {
+      BOOST_TEST(g.leg[i] == i);
+      const Eigen::Map<const Eigen::Vector3d> fw(g.force_W[i]), n(g.normal_W[i]), t1(g.tangent1_W[i]),
+          t2(g.tangent2_W[i]);
+      for (int k = 0; k < 3; ++k) BOOST_TEST(fw[k] == tel.grf_des_W[i][k]);
+      for (int k = 0; k < 3; ++k) BOOST_TEST(n[k] == t.normal_W[i][k]);
+      BOOST_TEST(std::abs(t1.norm() - 1.0) < 1e-12);
+      BOOST_TEST(std::abs(t2.norm() - 1.0) < 1e-12);
+      BOOST_TEST(std::abs(t1.dot(n)) < 1e-12);
+      BOOST_TEST(std::abs(t2.dot(n)) < 1e-12);
+      BOOST_TEST(g.mu_row[i] == t.mu);
+      BOOST_TEST(g.f_min_N[i] >= 0.0);
+      BOOST_TEST(g.f_max_N[i] > g.f_min_N[i]);
+      const double fn = fw.dot(n);
+      BOOST_TEST(fn >= g.f_min_N[i] - 1e-6);
+      BOOST_TEST(std::abs(fw.dot(t1)) <= g.mu_row[i] * fn + 1e-6);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(step_allocates_nothing) {
   Fixture f;
   f.ready();
@@ -397,6 +445,8 @@ BOOST_AUTO_TEST_CASE(step_allocates_nothing) {
   sw_telemetry tel;
   sw_telemetry_ext ext;
   sw_counters n;
+  sw_grf_record grf;
+  sw_step_plan plan;
   testing::AllocationGuard guard;
   for (int k = 0; k < 1000; ++k) {
     if (k == 300) f.robot.s.q_rad[4] = kNaN;  // through the fault path too
@@ -407,6 +457,8 @@ BOOST_AUTO_TEST_CASE(step_allocates_nothing) {
     sw_get_telemetry(f.c, &tel);
     sw_get_telemetry_ext(f.c, &ext);
     sw_get_counters(f.c, &n);
+    sw_get_grf_record(f.c, &grf);
+    sw_get_step_plan(f.c, &plan);
   }
   const testing::AllocationCounts a = guard.stop();
   BOOST_TEST_MESSAGE("allocations in 1000 ticks: new " << a.news << ", malloc " << a.mallocs

@@ -3,14 +3,14 @@
 steepwalk_add_test(harness_unit
   SOURCES harness_unit_test.cpp
   LIBS steepwalk::harness Boost::unit_test_framework
-  REQS SW-HARN-002 SW-HARN-003 SW-HARN-004 SW-HARN-005 SW-HARN-006 SW-HARN-007 SW-HARN-013
+  REQS SW-HARN-002 SW-HARN-003 SW-HARN-004 SW-HARN-005 SW-HARN-006 SW-HARN-007 SW-HARN-013 SW-HARN-016
   LABELS harness unit
   TIMEOUT 120)
 
 steepwalk_add_test(harness_stand
   SOURCES harness_stand_test.cpp
   LIBS steepwalk::harness Boost::unit_test_framework
-  REQS SW-HARN-001 SW-HARN-012 SW-HARN-130 SW-TICK-010
+  REQS SW-HARN-001 SW-HARN-012 SW-HARN-016 SW-HARN-130 SW-TICK-010 SW-ABI-041 SW-GAIT-031
   LABELS harness closed-loop
   TIMEOUT 300)
 

@@ -6,6 +6,7 @@
 #define BOOST_TEST_DYN_LINK
 #include <boost/test/unit_test.hpp>
 
+#include <steepwalk/harness/certificate_log.hpp>
 #include <steepwalk/harness/run.hpp>
 
 #include <cstdio>
@@ -163,4 +164,53 @@ BOOST_AUTO_TEST_CASE(the_torque_limit_mode_reaches_the_controller) {
   const harness::RunResult r = harness::run_walk(o);
   BOOST_TEST(r.end_reason == "create_failed");
   BOOST_TEST(!r.controller_error.empty());
+}
+
+// SW-ABI-041, SW-HARN-016: a short groove walk logs every move-CoM target once (sequence 1, 2, …), each with the
+// three stance legs other than its swing leg, the configured d, claimed margins that put the target inside its
+// triangle and region, and a grf.bin record of every controlled tick (all certified; three contacts while a leg
+// swings, four otherwise).
+BOOST_AUTO_TEST_CASE(a_walk_logs_every_target_and_every_grf_record) {
+  harness::RunOptions o;
+  o.terrain = harness::TerrainKind::kGroove;
+  o.distance_m = 0.15;
+  o.max_time_s = 60.0;
+  o.output_dir = "harness-stand-out/certificate-logs";
+  o.grf_log = true;
+  const harness::RunResult r = harness::run_walk(o);
+  BOOST_TEST(r.walk_status == SW_OK);
+  BOOST_REQUIRE(!r.plan_log_path.empty());
+  const std::vector<harness::PlanRow> plans = harness::read_plans(r.plan_log_path);
+  BOOST_TEST_MESSAGE(plans.size() << " targets, " << r.judge.ticks << " ticks");
+  BOOST_TEST(plans.size() >= 4u);  // one gait cycle at least
+  for (std::size_t k = 0; k < plans.size(); ++k) {
+    const harness::PlanRow& p = plans[k];
+    BOOST_TEST_CONTEXT("target " << k) {
+      BOOST_TEST(p.sequence == k + 1);
+      BOOST_TEST(p.stability_margin_m == 0.09);
+      int expect = 0;
+      for (int leg : p.stance_leg) {
+        if (expect == p.swing_leg) ++expect;
+        BOOST_TEST(leg == expect);
+        ++expect;
+      }
+      BOOST_TEST(p.triangle_margin_m > 0.05);
+      BOOST_TEST(p.region_valid);
+      BOOST_TEST(p.region_margin_m > 0.0);
+      BOOST_TEST(p.region_xy.size() >= 3u);
+      if (k > 0) BOOST_TEST(p.t_s > plans[k - 1].t_s);
+    }
+  }
+  long ticks = 0, uncertified = 0, three = 0, four = 0, other = 0;
+  harness::read_grf_log(r.grf_log_path, [&](const harness::GrfTick& t) {
+    ++ticks;
+    if (!t.certified) ++uncertified;
+    const int n = __builtin_popcount(t.mask);
+    (n == 3 ? three : n == 4 ? four : other) += 1;
+  });
+  BOOST_TEST(ticks >= r.judge.ticks - 2);
+  BOOST_TEST(uncertified == 0);
+  BOOST_TEST(three > 1000);
+  BOOST_TEST(four > 1000);
+  BOOST_TEST(other == 0);
 }

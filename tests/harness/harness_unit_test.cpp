@@ -5,12 +5,18 @@
 #define BOOST_TEST_DYN_LINK
 #include <boost/test/unit_test.hpp>
 
+#include <steepwalk/harness/certificate_log.hpp>
 #include <steepwalk/harness/judge.hpp>
 #include <steepwalk/harness/run.hpp>
 #include <steepwalk/harness/start.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <stdexcept>
+#include <unistd.h>
 
 namespace harness = steepwalk::harness;
 namespace sim = steepwalk::sim;
@@ -409,4 +415,106 @@ BOOST_AUTO_TEST_CASE(level_stand_on_the_uphill_slope_keeps_the_base_horizontal) 
   BOOST_TEST(tilt > 0.0);
   BOOST_TEST(tilt < 50.0 * kDeg);
   for (model::Leg leg : model::kAllLegs) BOOST_TEST(steep.foot_in_contact(leg));
+}
+
+// SW-HARN-016: grf.bin and plans.csv read back bit for bit what was written (rows once per change), and a truncated
+// or foreign file is refused with the file and the byte offset or line.
+BOOST_AUTO_TEST_CASE(certificate_logs_round_trip_and_refuse_damage) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("steepwalk-certlog-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string grf = (dir / "grf.bin").string(), plans = (dir / "plans.csv").string();
+  sw_grf_record g{};
+  g.certified = 1;
+  g.num_contacts = 2;
+  g.leg[0] = 3;
+  g.leg[1] = 1;
+  g.leg[2] = g.leg[3] = -1;
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < 3; ++k) {
+      g.force_W[i][k] = 100.0 * i + k + 1.0 / 3.0;
+      g.normal_W[i][k] = k == 2 ? 1.0 : 0.0;
+      g.tangent1_W[i][k] = k == 0 ? 1.0 : 0.0;
+      g.tangent2_W[i][k] = k == 1 ? 1.0 : 0.0;
+    }
+  g.mu_row[0] = 0.5;
+  g.mu_row[1] = 0.7;
+  g.f_max_N[0] = g.f_max_N[1] = 1247.5;
+  g.kkt_tolerance = 1e-9;
+  {
+    harness::GrfLog log(grf);
+    log.observe(7, g);
+    g.force_W[1][2] = std::nextafter(g.force_W[1][2], 1e9);
+    g.certified = 0;
+    log.observe(8, g);
+    g.f_max_N[1] = 12.0;  // a changed row: written again before tick 9
+    log.observe(9, g);
+  }
+  std::vector<harness::GrfTick> ticks;
+  BOOST_TEST(harness::read_grf_log(grf, [&](const harness::GrfTick& t) { ticks.push_back(t); }) == 3u);
+  BOOST_REQUIRE(ticks.size() == 3u);
+  BOOST_TEST(ticks[0].tick == 7u);
+  BOOST_TEST(ticks[0].certified);
+  BOOST_TEST(!ticks[1].certified);
+  BOOST_TEST(ticks[0].mask == ((1u << 3) | (1u << 1)));
+  BOOST_TEST(ticks[0].force_W[3][0] == g.force_W[0][0]);  // contact 0 is leg 3
+  BOOST_TEST(ticks[1].force_W[1][2] == g.force_W[1][2]);  // bit for bit
+  BOOST_TEST(ticks[0].rows[1].mu_row == 0.7);
+  BOOST_TEST(ticks[1].rows[1].f_max_N == 1247.5);
+  BOOST_TEST(ticks[2].rows[1].f_max_N == 12.0);
+  BOOST_TEST(ticks[2].rows[3].f_max_N == 1247.5);
+  // 8 header + 2 row records + 3 ticks + 1 changed row record
+  BOOST_TEST(std::filesystem::file_size(grf) == 8u + 3u * (2u + 14u * 8u) + 3u * (7u + 2u * 24u));
+  // Truncated: refused, naming the file and the offset.
+  std::filesystem::resize_file(grf, std::filesystem::file_size(grf) - 5);
+  BOOST_CHECK_EXCEPTION(harness::read_grf_log(grf, [](const harness::GrfTick&) {}), std::invalid_argument,
+                        [&](const std::invalid_argument& e) {
+                          return std::string(e.what()).find(grf) != std::string::npos &&
+                                 std::string(e.what()).find("truncated") != std::string::npos;
+                        });
+  {
+    std::ofstream f(grf, std::ios::binary);
+    f << "not a log";
+  }
+  BOOST_CHECK_THROW(harness::read_grf_log(grf, [](const harness::GrfTick&) {}), std::invalid_argument);
+
+  sw_step_plan p{};
+  p.sequence = 4;
+  p.swing_leg = 2;
+  p.stance_leg[0] = 0;
+  p.stance_leg[1] = 1;
+  p.stance_leg[2] = 3;
+  p.stance_p_W[1][2] = 0.1 + 0.2;  // not a short decimal
+  p.com_target_W[0] = 1.0 / 3.0;
+  p.triangle_margin_m = 0.09;
+  p.region_margin_m = 0.088;
+  p.region_valid = 1;
+  p.num_region_vertices = 3;
+  p.region_vertex_xy[2][1] = -2.0 / 7.0;
+  {
+    harness::PlanLog log(plans);
+    log.observe(1.0, p);
+    log.observe(1.001, p);  // same sequence: not written again
+    p.sequence = 5;
+    log.observe(2.5, p);
+  }
+  const std::vector<harness::PlanRow> rows = harness::read_plans(plans);
+  BOOST_REQUIRE(rows.size() == 2u);
+  BOOST_TEST(rows[0].sequence == 4u);
+  BOOST_TEST(rows[1].t_s == 2.5);
+  BOOST_TEST(rows[0].swing_leg == 2);
+  BOOST_TEST(rows[0].stance_leg[2] == 3);
+  BOOST_TEST(rows[0].stance_p_W[1][2] == 0.1 + 0.2);
+  BOOST_TEST(rows[0].com_target_W[0] == 1.0 / 3.0);
+  BOOST_TEST(rows[0].region_valid);
+  BOOST_REQUIRE(rows[0].region_xy.size() == 3u);
+  BOOST_TEST(rows[0].region_xy[2][1] == -2.0 / 7.0);
+  {
+    std::ofstream f(plans, std::ios::app);
+    f << "6,3.0,zero\n";
+  }
+  BOOST_CHECK_EXCEPTION(harness::read_plans(plans), std::invalid_argument, [&](const std::invalid_argument& e) {
+    return std::string(e.what()).find("line 4") != std::string::npos;
+  });
+  std::filesystem::remove_all(dir);
 }

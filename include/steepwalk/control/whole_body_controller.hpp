@@ -159,6 +159,13 @@ class WholeBodyController {
     return anchor_W_[static_cast<std::size_t>(leg)];
   }
   [[nodiscard]] const GrfOptimizer& grf_optimizer() const noexcept { return grf_; }
+  /// The scene of the latest GRF QP (its contacts' normals, μ and normal-force bounds) and the leg of each of its
+  /// contacts (−1 beyond num_contacts): with grf_optimizer()'s tangents and μ', the rows the forces were certified
+  /// against (SW-CTRL-040).
+  [[nodiscard]] const GrfScene& grf_scene() const noexcept { return scene_; }
+  [[nodiscard]] int grf_scene_leg(int contact) const noexcept {
+    return contact >= 0 && contact < scene_.num_contacts ? scene_leg_[static_cast<std::size_t>(contact)] : -1;
+  }
 
  private:
   // The closed-form IK of a stance leg's Sec. 3.1 reference (foot target p_B in B) and the foot Jacobian there,

@@ -107,6 +107,11 @@ class StaticWalk {
   [[nodiscard]] int swing_leg() const noexcept { return leg_; }
   /// Latched when a swing search ended without ground (until reset()).
   [[nodiscard]] bool no_ground() const noexcept { return no_ground_; }
+  /// The plan of the latest step's move-CoM target (SW-GAIT-031): the stance contact points it was chosen from, the
+  /// target and the margins the planner claims for it. plan_sequence() counts the targets since construction (0: no
+  /// step yet); a host that logs the plan when it changes logs every target.
+  [[nodiscard]] const StepPlan& last_plan() const noexcept { return last_plan_; }
+  [[nodiscard]] std::uint64_t plan_sequence() const noexcept { return plan_sequence_; }
   /// What ended the search of the no-ground event (kNone while no_ground() is false).
   [[nodiscard]] SearchStop search_stop() const noexcept { return search_stop_; }
   [[nodiscard]] bool walking() const noexcept { return walking_; }
@@ -177,6 +182,8 @@ class StaticWalk {
   bool halt_ = false;
   bool no_ground_ = false;
   SearchStop search_stop_ = SearchStop::kNone;
+  StepPlan last_plan_{};
+  std::uint64_t plan_sequence_ = 0;
   double distance_target_ = 0.0;
   double travelled_ = 0.0;
   Vec3 walk_origin_W_ = Vec3::Zero();

@@ -75,6 +75,13 @@ struct StepPlan {
   bool region_failed = false;
   HeightSearch::Outcome height_outcome = HeightSearch::Outcome::kUnchanged;
   int units = 0;  ///< slices the plan took
+  // What the target was chosen from and what the planner claims for it (SW-GAIT-031; rechecked exactly in
+  // verification/): the three stance contact points (leg order without the swing leg), and the target's margins
+  // in their projected triangle and in the support region (geometry::margin; −∞ without an interior).
+  std::array<Vec3, 3> stance_p_W{};
+  std::array<int, 3> stance_leg{};
+  double triangle_margin_m = 0.0;
+  double region_margin_m = 0.0;
 };
 
 /// The plan of one step (leg, stance contacts, CoM height z and heading), one unit of work per step() call: an LP
@@ -118,6 +125,7 @@ class StepPlanner {
   bool check(const std::array<RegionContact, 3>& contacts, const Vec3& heading_W, const Vec3& com_W) noexcept;
   void stance_contacts(const GaitInput& in, model::Leg swing_leg, std::array<RegionContact, 3>& contacts) const noexcept;
   void place_target() noexcept;
+  void claim_margins() noexcept;  // the final target's margins and the stance it was planned from
 
   const control::ControllerConfig& cc_;
   const GaitConfig& gc_;

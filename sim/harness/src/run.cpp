@@ -2,6 +2,7 @@
 // sw_* functions.
 #include "steepwalk/harness/run.hpp"
 
+#include "steepwalk/harness/certificate_log.hpp"
 #include "steepwalk/harness/start.hpp"
 #include "steepwalk/harness/summary.hpp"
 
@@ -111,6 +112,10 @@ void prepare_outputs(const RunOptions& o, RunResult& res) {
   res.summary_path = (dir / "summary.json").string();
   res.controller_log_path = (dir / "controller.csv").string();
   res.sim_log_path = (dir / "sim.csv").string();
+  res.plan_log_path = (dir / "plans.csv").string();
+  if (o.grf_log) res.grf_log_path = (dir / "grf.bin").string();
+  std::error_code ignored;
+  if (!o.grf_log) std::filesystem::remove(dir / "grf.bin", ignored);  // an earlier run's would mislead
   const std::filesystem::path p = dir / "controller.yaml";
   std::filesystem::remove(p, ec);  // a controller.yaml of an earlier run in the same directory would mislead
   if (res.controller_config.empty()) return;
@@ -140,12 +145,14 @@ JudgeCriteria criteria_of(const RunOptions& o, const RunResult& res, const sim::
 class Loop {
  public:
   Loop(const RunOptions& o, sim::Simulator& simulator, sw_controller* controller, Judge& judge, ControllerLog* log,
-       const model::JointVector& tau_hold, const ProgressFn& progress)
+       PlanLog* plan_log, GrfLog* grf_log, const model::JointVector& tau_hold, const ProgressFn& progress)
       : o_(o),
         simulator_(simulator),
         controller_(controller),
         judge_(judge),
         log_(log),
+        plan_log_(plan_log),
+        grf_log_(grf_log),
         progress_(progress),
         tau_(tau_hold),
         start_x_(simulator.state().p_WB.x()),
@@ -186,6 +193,11 @@ class Loop {
     const TruthSample truth = truth_sample(simulator_);
     judge_.observe(truth, &cs_);
     if (log_ != nullptr) log_->maybe_write(tick, truth, cs_);
+    if (plan_log_ != nullptr && sw_get_step_plan(controller_, &plan_) == SW_OK) plan_log_->observe(cs_.telemetry_ext.time_s, plan_);
+    // Ticks the whole-body controller ran (a safe stop damps without a QP).
+    if (grf_log_ != nullptr && (cs_.step_status == SW_OK || cs_.step_status == SW_DEGRADED) &&
+        sw_get_grf_record(controller_, &grf_) == SW_OK)
+      grf_log_->observe(static_cast<std::uint32_t>(tick), grf_);
     return truth;
   }
 
@@ -246,6 +258,10 @@ class Loop {
   sw_controller* controller_;
   Judge& judge_;
   ControllerLog* log_;
+  PlanLog* plan_log_;
+  GrfLog* grf_log_;
+  sw_step_plan plan_{};
+  sw_grf_record grf_{};
   const ProgressFn& progress_;
   model::JointVector tau_;
   const double start_x_;
@@ -307,17 +323,23 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
 
   // ---- the loop ----
   std::unique_ptr<ControllerLog> clog;
+  std::unique_ptr<PlanLog> plan_log;
+  std::unique_ptr<GrfLog> grf_log;
   if (!o.output_dir.empty()) {
     simulator.open_log(res.sim_log_path, o.log_rate_hz);
     clog = std::make_unique<ControllerLog>(res.controller_log_path, o.log_rate_hz, res.assumed_normal_W);
+    plan_log = std::make_unique<PlanLog>(res.plan_log_path);
+    if (o.grf_log) grf_log = std::make_unique<GrfLog>(res.grf_log_path);
   }
   const auto wall0 = std::chrono::steady_clock::now();
-  Loop loop(o, simulator, controller.get(), judge, clog.get(), tau_hold, progress);
+  Loop loop(o, simulator, controller.get(), judge, clog.get(), plan_log.get(), grf_log.get(), tau_hold, progress);
   const std::string event = loop.run(res);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.have_counters = sw_get_counters(controller.get(), &res.counters) == SW_OK;
   simulator.close_log();
   clog.reset();
+  plan_log.reset();
+  grf_log.reset();
   res.sim_s = simulator.time_s();
   res.realtime_factor = res.wall_s > 0.0 ? res.sim_s / res.wall_s : 0.0;
   return finish(event);

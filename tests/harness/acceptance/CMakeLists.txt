@@ -27,7 +27,9 @@ function(steepwalk_accept scenario test_case)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   steepwalk_test_properties(harness_accept_${scenario} REQS SW-HARN-001 ${ARG_REQS} LABELS acceptance
                             ENV "${ARG_ENV}" TIMEOUT 900)
-  set_tests_properties(harness_accept_${scenario} PROPERTIES FAIL_REGULAR_EXPRESSION "did not check any assertions")
+  # Each walk leaves plans.csv and grf.bin in acceptance-out/<run>/ for verification_acceptance_exact.
+  set_tests_properties(harness_accept_${scenario} PROPERTIES FAIL_REGULAR_EXPRESSION "did not check any assertions"
+                       FIXTURES_SETUP acceptance_logs)
 endfunction()
 
 steepwalk_accept(flat2 flat_2_m REQS SW-HARN-014)

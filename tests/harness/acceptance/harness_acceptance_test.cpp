@@ -41,6 +41,7 @@ const harness::Criterion& criterion(const harness::RunResult& r, const std::stri
 harness::RunResult run(const harness::RunOptions& o, const std::string& label) {
   harness::RunOptions opt = o;
   if (opt.output_dir.empty()) opt.output_dir = "acceptance-out/" + label;
+  opt.grf_log = true;  // every certified force, for verification_acceptance_exact (SW-VER-013)
   const harness::RunResult r = harness::run_walk(opt);
   const harness::JudgeReport& g = r.judge;
   std::printf(

@@ -81,7 +81,10 @@ struct RunOptions {
   NormalErrorMode normal_error_mode = NormalErrorMode::kSteeper;
   TruthPerturbation truth{};
   int substeps = 1;                 ///< simulator substeps per 1 ms (the simulator's default)
-  std::string output_dir;           ///< CSV logs + summary.json here; empty: no files
+  std::string output_dir;           ///< CSV logs + summary.json + plans.csv here; empty: no files
+  /// Also write grf.bin into output_dir: every controlled tick's GRF QP record (certificate_log.hpp, ≈ 100 bytes
+  /// per tick), for the exact recheck of every certified force (verification/).
+  bool grf_log = false;
   double log_rate_hz = 100.0;
   JudgeCriteria criteria_overrides{};  ///< thresholds (distance and μ are filled from the options)
 };
@@ -128,6 +131,7 @@ struct RunResult {
   double start_tilt_rad = 0.0;      ///< base tilt of the start stand on a slope (0: level)
   RunOptions options;
   std::string summary_path, controller_log_path, sim_log_path;
+  std::string plan_log_path, grf_log_path;  ///< plans.csv, grf.bin ("" when not written)
 };
 
 /// Runs one closed-loop walk. @throws std::invalid_argument for invalid options (naming the value) or when the
