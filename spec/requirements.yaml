@@ -2498,3 +2498,18 @@ requirements:
       test — cli_qp_ray solves two unbounded problems and a bounded neighbour with the dense and the fixed-size
       solvers and checks each printed ray in Python (H d = 0, g'd < 0, inside the recession cone)
     tests: [cli_qp_ray]
+  - id: SW-QP-130
+    statement: >-
+      The QP properties judge optimality by an oracle that shares no code with the solver or its certificate
+      (tests/qp/qp_oracle.hpp): the KKT conditions in long double on its own per-condition scales, and the active set
+      the answer reports (its nonzero multipliers) verified by re-solving the equality-constrained problem it
+      defines (full-pivot LU in long double): that solution must itself satisfy the KKT conditions and the answer
+      must lie within ‖K⁻¹‖∞·‖residual‖∞ of it. The oracle refuses an answer moved by 1e-5 along the gradient and one
+      with its largest multiplier's sign flipped.
+    source: "issue 14 §2 (an independent optimality oracle: a flaw in kkt_residuals must not pass both)"
+    verification: >-
+      test: qp_solver_properties (feasible_problems_are_certified, warm_start_equals_cold_start,
+      invariant_under_positive_row_scaling, invariant_under_permutation assert the oracle;
+      the_independent_oracle_refuses_wrong_answers); qp_solver_degenerate (degenerate vertices, KKT-only where the
+      active set's system is singular)
+    tests: [qp_solver_properties, qp_solver_degenerate]

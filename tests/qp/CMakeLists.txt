@@ -11,7 +11,7 @@ steepwalk_add_test(qp_solver_unit
 steepwalk_add_test(qp_solver_properties
   SOURCES test_solver_properties.cpp
   LIBS steepwalk::qp steepwalk_testing
-  REQS SW-QP-002 SW-QP-003 SW-QP-007 SW-QP-010 SW-QP-011
+  REQS SW-QP-002 SW-QP-003 SW-QP-007 SW-QP-010 SW-QP-011 SW-QP-130
   LABELS qp property
   ENV "RC_PARAMS=seed=20261214 max_success=1000"
   TIMEOUT 300)
@@ -64,7 +64,7 @@ target_compile_definitions(qp_solver_fastpath PRIVATE STEEPWALK_GRF_FILE="${STEE
 steepwalk_add_test(qp_solver_degenerate
   SOURCES test_solver_degenerate.cpp
   LIBS steepwalk::qp steepwalk_testing
-  REQS SW-QP-100 SW-QP-101 SW-QP-102
+  REQS SW-QP-100 SW-QP-101 SW-QP-102 SW-QP-130
   LABELS qp unit property
   ENV "RC_PARAMS=seed=20261214 max_success=2000"
   TIMEOUT 300)

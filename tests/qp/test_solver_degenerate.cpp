@@ -13,6 +13,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <property.hpp>
+#include "qp_oracle.hpp"
 #include "qp_random.hpp"
 #include <steepwalk/qp/qp_file.hpp>
 #include <steepwalk/qp/solver.hpp>
@@ -201,6 +202,11 @@ void check_certified(S& s, const Qp& p, const char* label) {
     RC_ASSERT(r.kkt.max() <= kTol);
     RC_ASSERT(qp::kkt_residuals(p.view(), s.x(), s.y(), s.z()).max() <= kTol);
     RC_ASSERT((s.x() - *p.xstar).template lpNorm<Eigen::Infinity>() <= x_tol);
+    // SW-QP-130: the independent oracle on the same answer (the KKT conditions on its own scales; the active set
+    // re-solved where its system is not singular).
+    const qp::testing::OracleVerdict o = qp::testing::independent_optimality(p.view(), s.x(), s.y(), s.z());
+    RC_LOG() << "oracle: " << (o.ok ? "ok" : o.what) << " (active set re-solved " << o.active_set_checked << ")\n";
+    RC_ASSERT(o.ok);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <property.hpp>
+#include "qp_oracle.hpp"
 #include "qp_random.hpp"
 #include <steepwalk/qp/solver.hpp>
 
@@ -109,6 +110,44 @@ RC_BOOST_PROP(feasible_problems_are_certified, ()) {
   RC_ASSERT(r.kkt.max() <= 1e-9);
   RC_ASSERT(qp::kkt_residuals(p.view(), s.x(), s.y(), s.z()).max() <= 1e-9);
   RC_ASSERT(r.active_count <= n);
+  // SW-QP-130: the independent oracle (no code shared with the solver or kkt_residuals) agrees.
+  const qp::testing::OracleVerdict o = qp::testing::independent_optimality(p.view(), s.x(), s.y(), s.z());
+  RC_LOG() << "oracle: " << (o.ok ? "ok" : o.what) << ", active " << o.active << ", active set re-solved "
+           << o.active_set_checked << "\n";
+  RC_TAG(o.active_set_checked ? "active set re-solved" : "degenerate vertex (KKT only)");
+  RC_ASSERT(o.ok);
+}
+
+// SW-QP-130: the oracle is not vacuous: a certified answer with x moved by 1e-5 (in a direction that changes an
+// active row or the objective's gradient), or with the largest multiplier's sign flipped, is refused.
+RC_BOOST_PROP(the_independent_oracle_refuses_wrong_answers, ()) {
+  steepwalk::testing::print_rapidcheck_configuration();
+  const int n = draw(1, 30);
+  const int m = draw(0, 60);
+  const Qp p = random_qp(draw_seed(), n, m);
+  qp::DenseSolver s(30, 60);
+  RC_PRE(s.solve(p.view()).status == qp::Status::kSolved);
+  const VectorXd x = s.x(), y = s.y(), z = s.z();
+  RC_ASSERT(qp::testing::independent_optimality(p.view(), x, y, z).ok);
+  // x moved along −(the objective's gradient at x): it then violates stationarity or leaves a row.
+  VectorXd grad = p.H * x + p.g;
+  RC_PRE(grad.lpNorm<Eigen::Infinity>() > 1e-3);
+  const VectorXd x_bad = x - 1e-5 * (1.0 + x.lpNorm<Eigen::Infinity>()) * grad / grad.lpNorm<Eigen::Infinity>();
+  const qp::testing::OracleVerdict moved = qp::testing::independent_optimality(p.view(), x_bad, y, z);
+  RC_LOG() << "moved: " << moved.what << "\n";
+  RC_ASSERT(!moved.ok);
+  // The largest multiplier's sign flipped (stationarity breaks, or the row is held at the wrong side).
+  Eigen::Index k = 0, j = 0;
+  const double ymax = m > 0 ? y.cwiseAbs().maxCoeff(&k) : 0.0, zmax = z.cwiseAbs().maxCoeff(&j);
+  RC_PRE(std::max(ymax, zmax) > 1e-3);
+  VectorXd y_bad = y, z_bad = z;
+  if (ymax >= zmax)
+    y_bad(k) = -y_bad(k);
+  else
+    z_bad(j) = -z_bad(j);
+  const qp::testing::OracleVerdict flipped = qp::testing::independent_optimality(p.view(), x, y_bad, z_bad);
+  RC_LOG() << "flipped: " << flipped.what << "\n";
+  RC_ASSERT(!flipped.ok);
 }
 
 // The fixed-size instantiations give the dynamic solver's answer.
@@ -194,6 +233,9 @@ RC_BOOST_PROP(warm_start_equals_cold_start, ()) {
     RC_ASSERT(rc.status == qp::Status::kSolved);
     RC_ASSERT(rw.warm_started == (tick > 0));
     RC_ASSERT(rel_diff(warm.x(), cold.x()) <= 1e-9);
+    const qp::testing::OracleVerdict o = qp::testing::independent_optimality(p.view(), warm.x(), warm.y(), warm.z());
+    RC_LOG() << "tick " << tick << " oracle: " << (o.ok ? "ok" : o.what) << "\n";
+    RC_ASSERT(o.ok);
     for (int i = 0; i < n; ++i) p.g(i) += step * r.normal();
     // Bounds move with the feasible point, keeping the problem feasible.
     VectorXd shift(n);
@@ -234,6 +276,11 @@ RC_BOOST_PROP(invariant_under_positive_row_scaling, ()) {
   // scaled-back multipliers s_i·y_i of the scaled problem must certify the original one.
   const VectorXd y_scaled_back = b.y().cwiseProduct(s);
   RC_ASSERT(qp::kkt_residuals(p.view(), b.x(), y_scaled_back, b.z()).max() <= 1e-9);
+  const qp::testing::OracleVerdict oq = qp::testing::independent_optimality(q.view(), b.x(), b.y(), b.z());
+  const qp::testing::OracleVerdict op = qp::testing::independent_optimality(p.view(), b.x(), y_scaled_back, b.z());
+  RC_LOG() << "oracle (scaled): " << (oq.ok ? "ok" : oq.what) << "; (original): " << (op.ok ? "ok" : op.what) << "\n";
+  RC_ASSERT(oq.ok);
+  RC_ASSERT(op.ok);
 }
 
 // Permuting rows and variables permutes x accordingly.
@@ -267,4 +314,7 @@ RC_BOOST_PROP(invariant_under_permutation, ()) {
   VectorXd x_back(n);
   for (int i = 0; i < n; ++i) x_back(pv[i]) = b.x()(i);
   RC_ASSERT(rel_diff(x_back, a.x()) <= 1e-9);
+  const qp::testing::OracleVerdict o = qp::testing::independent_optimality(q.view(), b.x(), b.y(), b.z());
+  RC_LOG() << "oracle: " << (o.ok ? "ok" : o.what) << "\n";
+  RC_ASSERT(o.ok);
 }
