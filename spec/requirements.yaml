@@ -573,6 +573,27 @@ requirements:
       forces checked, strictly inside, within the tolerance only, the worst violation as a fraction of the tolerance,
       and the comparisons decided in rationals)
     tests: [verification_acceptance_exact]
+  - id: SW-VER-020
+    statement: >-
+      Every planned swing of the acceptance walks (swings.csv: the swing leg's joint references at the true base pose
+      every 5 ms) is checked with FCL's continuous collision against the terrain (the union of fcl::Halfspace solids):
+      thigh and shin capsules never touch it until the planned foot reaches the terrain in the touchdown phase, the
+      foot sphere not between the lift-off and pre-touchdown knots (0.2 … 0.8 t_sw); and in every logged configuration
+      no leg's thigh or shin touches another leg's, and no shin the trunk box (the simulator's collision shapes). The
+      baselines' falls and the single slope are reported, not judged. The checker finds a swing sunk 25 cm into the
+      wall and a leg rolled under the trunk.
+    source: "issue 14 §3 (FCL collision checks of the swing trajectories)"
+    verification: >-
+      test: verification_swing_collision acceptance_walk_swings_are_collision_free (after the walks: ctest fixture),
+      the_checker_finds_planted_collisions
+    tests: [verification_swing_collision]
+  - id: SW-VER-021
+    statement: >-
+      Short walks (0.3 m, up to 55 s, torque limits off) over random grooves of 30–65° plan swings that satisfy the
+      rules of SW-VER-020 (RapidCheck, the seed and case count printed).
+    source: "issue 14 §3 (property-generated stances over random terrains)"
+    verification: "test: verification_swing_collision swings_over_random_grooves_are_collision_free"
+    tests: [verification_swing_collision]
 
   # Build structure (lead)
   - id: SW-BUILD-003
@@ -2143,6 +2164,15 @@ requirements:
       test: harness_unit certificate_logs_round_trip_and_refuse_damage; harness_stand
       a_walk_logs_every_target_and_every_grf_record
     tests: [harness_unit, harness_stand]
+  - id: SW-HARN-017
+    statement: >-
+      With an output directory a run writes swings.csv: its terrain (kind and angle) on the first line, then every
+      5 ms of every swing the swing number, leg, time, time into the swing, the true base pose, the controller's
+      joint references and the true joint angles (%.17g); harness::read_swings reads it back and refuses a foreign or
+      damaged file naming the line.
+    source: "issue 14 §3 (the swings of the acceptance walks, for the collision checks)"
+    verification: "test: verification_swing_collision reads the logs of the acceptance walks and of its own walks"
+    tests: [verification_swing_collision]
 
   # Requirements of helper "walk3" (issue 5 §3: the failing groove acceptance scenarios), to be merged into
   # spec/requirements.yaml by the lead.

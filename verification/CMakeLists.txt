@@ -1,5 +1,5 @@
-# verification/: exact-arithmetic (CGAL) cross-checks; the only place CGAL (and FCL, for the collision checks to come) may
-# be linked.
+# verification/: exact-arithmetic (CGAL) cross-checks and the FCL swing collision checks; the only place CGAL and FCL
+# may be linked.
 find_package(CGAL REQUIRED COMPONENTS Core)
 
 # SW-VER-001..003: the QP solver against CGAL's exact rational QP solver — random small integer problems (cold and
@@ -33,4 +33,19 @@ if(STEEPWALK_BUILD_RELEASE_ONLY_TESTS AND TARGET steepwalk_harness)
     LABELS verification acceptance
     TIMEOUT 900)
   set_tests_properties(verification_acceptance_exact PROPERTIES FIXTURES_REQUIRED acceptance_logs)
+endif()
+
+# SW-VER-020/021: the acceptance walks' planned swings (their swings.csv) and short walks over random grooves,
+# checked with FCL's continuous collision against the terrain, and every logged configuration for interference.
+find_package(fcl 0.7 REQUIRED)
+if(STEEPWALK_BUILD_RELEASE_ONLY_TESTS AND TARGET steepwalk_harness)
+  steepwalk_add_test(verification_swing_collision
+    SOURCES collision/swing_collision_test.cpp
+    LIBS steepwalk::harness steepwalk::sim steepwalk::gait steepwalk::model steepwalk_testing fcl
+    ARGS -- ${PROJECT_BINARY_DIR}/tests/harness/acceptance/acceptance-out
+    REQS SW-VER-020 SW-VER-021 SW-HARN-017
+    LABELS verification acceptance
+    ENV "RC_PARAMS=seed=20261222 max_success=24"
+    TIMEOUT 900)
+  set_tests_properties(verification_swing_collision PROPERTIES FIXTURES_REQUIRED acceptance_logs)
 endif()

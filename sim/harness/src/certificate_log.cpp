@@ -113,6 +113,91 @@ std::vector<PlanRow> read_plans(const std::string& path) {
   return rows;
 }
 
+// ---- swings.csv ----
+
+std::string SwingLog::header() {
+  std::string h = "swing,leg,t_s,tau_s,base_x,base_y,base_z,roll,pitch,yaw";
+  for (int j = 0; j < 12; ++j) h += ",q_ref_" + std::to_string(j);
+  for (int j = 0; j < 12; ++j) h += ",q_" + std::to_string(j);
+  return h;
+}
+
+SwingLog::SwingLog(const std::string& path, const std::string& terrain, double angle_deg)
+    : file_(open_or_throw(path, "swing log")) {
+  std::fprintf(file_, "# terrain=%s angle_deg=%.17g\n%s\n", terrain.c_str(), angle_deg, header().c_str());
+}
+
+SwingLog::~SwingLog() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void SwingLog::observe(double t_s, std::int32_t phase, std::int32_t swing_leg, const double (&base_pos_W)[3],
+                       const double (&base_rpy)[3], const double (&q_ref)[12], const double (&q)[12]) noexcept {
+  if (phase != SW_PHASE_SWING || swing_leg < 0) {
+    if (leg_ >= 0) ++index_;
+    leg_ = -1;
+    return;
+  }
+  if (swing_leg != leg_) {
+    if (leg_ >= 0) ++index_;
+    leg_ = swing_leg;
+    start_s_ = t_s;
+    last_s_ = -1.0;
+  }
+  if (last_s_ >= 0.0 && t_s - last_s_ < 0.005 - 1e-9) return;
+  last_s_ = t_s;
+  std::fprintf(file_, "%d,%d,%.17g,%.17g", index_, swing_leg, t_s, t_s - start_s_);
+  for (double v : base_pos_W) std::fprintf(file_, ",%.17g", v);
+  for (double v : base_rpy) std::fprintf(file_, ",%.17g", v);
+  for (double v : q_ref) std::fprintf(file_, ",%.17g", v);
+  for (double v : q) std::fprintf(file_, ",%.17g", v);
+  std::fprintf(file_, "\n");
+}
+
+SwingLogData read_swings(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the swing log '" + path + "'");
+  SwingLogData d;
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("# terrain=", 0) != 0)
+    throw std::invalid_argument(path + ": line 1 does not name the terrain");
+  {
+    std::stringstream ss(line.substr(10));
+    std::string angle;
+    ss >> d.terrain >> angle;
+    if (angle.rfind("angle_deg=", 0) != 0) throw std::invalid_argument(path + ": line 1 has no angle_deg");
+    d.angle_deg = std::stod(angle.substr(10));
+  }
+  if (!std::getline(in, line) || line != SwingLog::header())
+    throw std::invalid_argument(path + ": line 2 is not the swings.csv header");
+  long number = 2;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) {
+      try {
+        v.push_back(std::stod(cell));
+      } catch (const std::exception&) {
+        throw std::invalid_argument(path + ": line " + std::to_string(number) + ": '" + cell + "' is not a number");
+      }
+    }
+    if (v.size() != 34)
+      throw std::invalid_argument(path + ": line " + std::to_string(number) + " has " + std::to_string(v.size()) +
+                                  " columns, not 34");
+    SwingSample s;
+    s.swing = static_cast<int>(v[0]);
+    s.leg = static_cast<int>(v[1]);
+    s.t_s = v[2];
+    s.tau_s = v[3];
+    for (std::size_t i = 0; i < 3; ++i) s.base_pos_W[i] = v[4 + i], s.base_rpy[i] = v[7 + i];
+    for (std::size_t j = 0; j < 12; ++j) s.q_ref[j] = v[10 + j], s.q[j] = v[22 + j];
+    d.samples.push_back(s);
+  }
+  return d;
+}
+
 // ---- grf.bin ----
 
 GrfLog::GrfLog(const std::string& path) : file_(open_or_throw(path, "GRF log")) { put(file_, kMagic, sizeof kMagic); }

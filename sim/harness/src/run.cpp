@@ -113,6 +113,7 @@ void prepare_outputs(const RunOptions& o, RunResult& res) {
   res.controller_log_path = (dir / "controller.csv").string();
   res.sim_log_path = (dir / "sim.csv").string();
   res.plan_log_path = (dir / "plans.csv").string();
+  res.swing_log_path = (dir / "swings.csv").string();
   if (o.grf_log) res.grf_log_path = (dir / "grf.bin").string();
   std::error_code ignored;
   if (!o.grf_log) std::filesystem::remove(dir / "grf.bin", ignored);  // an earlier run's would mislead
@@ -145,7 +146,8 @@ JudgeCriteria criteria_of(const RunOptions& o, const RunResult& res, const sim::
 class Loop {
  public:
   Loop(const RunOptions& o, sim::Simulator& simulator, sw_controller* controller, Judge& judge, ControllerLog* log,
-       PlanLog* plan_log, GrfLog* grf_log, const model::JointVector& tau_hold, const ProgressFn& progress)
+       PlanLog* plan_log, GrfLog* grf_log, SwingLog* swing_log, const model::JointVector& tau_hold,
+       const ProgressFn& progress)
       : o_(o),
         simulator_(simulator),
         controller_(controller),
@@ -153,6 +155,7 @@ class Loop {
         log_(log),
         plan_log_(plan_log),
         grf_log_(grf_log),
+        swing_log_(swing_log),
         progress_(progress),
         tau_(tau_hold),
         start_x_(simulator.state().p_WB.x()),
@@ -194,6 +197,14 @@ class Loop {
     judge_.observe(truth, &cs_);
     if (log_ != nullptr) log_->maybe_write(tick, truth, cs_);
     if (plan_log_ != nullptr && sw_get_step_plan(controller_, &plan_) == SW_OK) plan_log_->observe(cs_.telemetry_ext.time_s, plan_);
+    if (swing_log_ != nullptr && cs_.have_telemetry) {
+      const sim::State& st = simulator_.state();
+      double pos[3], rpy[3], q[12];
+      for (int i = 0; i < 3; ++i) pos[i] = truth.base_pos_W[i], rpy[i] = truth.base_rpy_rad[i];
+      for (int j = 0; j < 12; ++j) q[j] = st.q[j];
+      swing_log_->observe(truth.time_s, cs_.command.phase, cs_.command.swing_leg, pos, rpy, cs_.telemetry_ext.q_ref_rad,
+                          q);
+    }
     // Ticks the whole-body controller ran (a safe stop damps without a QP).
     if (grf_log_ != nullptr && (cs_.step_status == SW_OK || cs_.step_status == SW_DEGRADED) &&
         sw_get_grf_record(controller_, &grf_) == SW_OK)
@@ -260,6 +271,7 @@ class Loop {
   ControllerLog* log_;
   PlanLog* plan_log_;
   GrfLog* grf_log_;
+  SwingLog* swing_log_;
   sw_step_plan plan_{};
   sw_grf_record grf_{};
   const ProgressFn& progress_;
@@ -325,14 +337,17 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
   std::unique_ptr<ControllerLog> clog;
   std::unique_ptr<PlanLog> plan_log;
   std::unique_ptr<GrfLog> grf_log;
+  std::unique_ptr<SwingLog> swing_log;
   if (!o.output_dir.empty()) {
+    swing_log = std::make_unique<SwingLog>(res.swing_log_path, terrain_name(o.terrain), o.angle_deg);
     simulator.open_log(res.sim_log_path, o.log_rate_hz);
     clog = std::make_unique<ControllerLog>(res.controller_log_path, o.log_rate_hz, res.assumed_normal_W);
     plan_log = std::make_unique<PlanLog>(res.plan_log_path);
     if (o.grf_log) grf_log = std::make_unique<GrfLog>(res.grf_log_path);
   }
   const auto wall0 = std::chrono::steady_clock::now();
-  Loop loop(o, simulator, controller.get(), judge, clog.get(), plan_log.get(), grf_log.get(), tau_hold, progress);
+  Loop loop(o, simulator, controller.get(), judge, clog.get(), plan_log.get(), grf_log.get(), swing_log.get(), tau_hold,
+            progress);
   const std::string event = loop.run(res);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.have_counters = sw_get_counters(controller.get(), &res.counters) == SW_OK;
@@ -340,6 +355,7 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
   clog.reset();
   plan_log.reset();
   grf_log.reset();
+  swing_log.reset();
   res.sim_s = simulator.time_s();
   res.realtime_factor = res.wall_s > 0.0 ? res.sim_s / res.wall_s : 0.0;
   return finish(event);

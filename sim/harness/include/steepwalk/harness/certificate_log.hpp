@@ -56,6 +56,45 @@ class GrfLog {
   std::array<bool, 4> have_rows_{};
 };
 
+/// Writes swings.csv (SW-HARN-017): every 5 ms of every swing, the true base pose and the controller's joint
+/// references (the planned joint path of the swing leg) and the true joint angles, for the collision checks of
+/// verification/. The first line names the terrain ("# terrain=<kind> angle_deg=<a>"), then the header.
+/// @throws std::invalid_argument when the file cannot be opened.
+class SwingLog {
+ public:
+  SwingLog(const std::string& path, const std::string& terrain, double angle_deg);
+  ~SwingLog();
+  SwingLog(const SwingLog&) = delete;
+  SwingLog& operator=(const SwingLog&) = delete;
+  /// Called every tick; writes a row every 5 ms while phase is swing (and the first tick of each swing).
+  void observe(double t_s, std::int32_t phase, std::int32_t swing_leg, const double (&base_pos_W)[3],
+               const double (&base_rpy)[3], const double (&q_ref)[12], const double (&q)[12]) noexcept;
+  [[nodiscard]] static std::string header();
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::int32_t leg_ = -1;
+  double start_s_ = 0.0;
+  double last_s_ = -1.0;
+  int index_ = 0;  // swing number
+};
+
+/// One row of swings.csv.
+struct SwingSample {
+  int swing = 0;  ///< 0, 1, … in the order of the walk
+  int leg = 0;
+  double t_s = 0.0, tau_s = 0.0;  ///< time, and time since the swing began
+  std::array<double, 3> base_pos_W{}, base_rpy{};
+  std::array<double, 12> q_ref{}, q{};
+};
+struct SwingLogData {
+  std::string terrain;
+  double angle_deg = 0.0;
+  std::vector<SwingSample> samples;
+};
+/// @throws std::invalid_argument naming the file and line when it is not a swings.csv.
+SwingLogData read_swings(const std::string& path);
+
 /// One row of plans.csv, read back.
 struct PlanRow {
   std::uint64_t sequence = 0;

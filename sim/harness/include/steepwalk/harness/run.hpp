@@ -132,6 +132,7 @@ struct RunResult {
   RunOptions options;
   std::string summary_path, controller_log_path, sim_log_path;
   std::string plan_log_path, grf_log_path;  ///< plans.csv, grf.bin ("" when not written)
+  std::string swing_log_path;               ///< swings.csv ("" when not written)
 };
 
 /// Runs one closed-loop walk. @throws std::invalid_argument for invalid options (naming the value) or when the
