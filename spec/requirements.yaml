@@ -11,6 +11,21 @@ requirements:
     source: "issue 2 §1 (traceability)"
     verification: "test: tests/spec/check_traceability.py over `ctest --show-only=json-v1`"
     tests: [spec_traceability]
+  - id: SW-CERT-001
+    statement: >-
+      scripts/certify writes out/certification/report.html (self-contained: inline style and figures, no script, no
+      network) and report.md from one run: the configuration (commit, compilers and flags, dependency versions), the
+      requirements matrix in both directions with each verdict from this run's results, the ctest results, every
+      property test's seed and case count, the fuzz statistics and findings, the coverage of the core by module, the
+      static analysis (clang-tidy, cppcheck), the exact-geometry and collision checks, the worst-case tick, the
+      acceptance walks with a figure, the statistical claim of the randomized trials and the known limitations
+      (requirements marked limitation: true). It exits 1 when a requirement is unverified or a section's input is
+      missing, naming each.
+    source: "issue 14 §5 (the certification report)"
+    verification: >-
+      test: certification_report_renders (an invented complete run certifies and renders in headless chromium with
+      every section and no console message; a failed evidence test and a missing coverage summary each fail it)
+    tests: [certification_report_renders]
   - id: SW-SPEC-002
     statement: >-
       A requirement is verified by a run only when every test that is its evidence ran and passed in that run: the
@@ -2143,6 +2158,7 @@ requirements:
     verification: "test: ctest -L acceptance (Release); each ctest runs one Boost test case and fails when it checked no assertion"
     tests: [harness_accept_flat2, harness_accept_groove50_seed1, harness_accept_groove50_seed2, harness_accept_groove50_seed3, harness_accept_groove50_seed4, harness_accept_groove50_seed5, harness_accept_groove50_seed6, harness_accept_groove50_seed7, harness_accept_groove50_seed8, harness_accept_groove50_seed9, harness_accept_groove50_seed10, harness_accept_baseline-high-gain-pd, harness_accept_baseline-flat-normals, harness_accept_baseline-gravity-comp]
   - id: SW-HARN-015
+    limitation: true
     statement: >-
       Known limitations, registered with their numbers and causes (so that a fix and a regression both show): with
       HyQ's 150 N m limits the 60° groove walk stalls in its first gait cycle (< 0.1 m, < 95 % SW_OK, no fall, no slip

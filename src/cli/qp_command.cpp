@@ -199,7 +199,7 @@ std::string json_array(const Eigen::VectorXd& v) {
 
 class JsonLine {
  public:
-  JsonLine() { text_ = "{"; }
+  JsonLine() : text_("{") {}
   JsonLine& key(std::string_view k) {
     if (text_.size() > 1) text_ += ',';
     string_value(k);

@@ -25,3 +25,12 @@ steepwalk_test_properties(build_module_graph REQS SW-BUILD-003 SW-BUILD-004 SW-A
 add_test(NAME build_module_graph_selftest
          COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_module_graph.py --self-test)
 steepwalk_test_properties(build_module_graph_selftest REQS SW-BUILD-004 LABELS spec)
+
+# The certification report generator on an invented run, rendered in headless chromium (SW-CERT-001); once, in the
+# full build (the sanitizer build has nothing to add to a Python script and a browser).
+if(STEEPWALK_BUILD_VERIFICATION)
+  add_test(NAME certification_report_renders
+           COMMAND ${STEEPWALK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_certification_report.py
+                   --generator ${PROJECT_SOURCE_DIR}/scripts/report/make_certification.py)
+  steepwalk_test_properties(certification_report_renders REQS SW-CERT-001 LABELS spec TIMEOUT 300)
+endif()
