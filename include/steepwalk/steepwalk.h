@@ -6,10 +6,10 @@
  * the shared library steepwalk::steepwalk (libsteepwalk.so.1), which exports only `sw_*` symbols.
  *
  * Threads and real time: sw_step, sw_get_telemetry, sw_get_telemetry_ext, sw_get_counters, sw_get_grf_record,
- * sw_get_step_plan, sw_set_terrain, sw_walk, sw_estop and sw_clear_faults are real-time safe (no allocation, no locks, no system calls, bounded time) and
- * must all be called from one thread, the control thread (the controller is not internally synchronised).
- * sw_create and sw_destroy allocate and may read a file: call them outside the control loop. sw_abi_version,
- * sw_status_name, sw_phase_name and sw_fault_name are pure and may be called from any thread.
+ * sw_get_step_plan, sw_set_terrain, sw_walk, sw_estop and sw_clear_faults are real-time safe (no allocation, no locks,
+ * no system calls, bounded time) and must all be called from one thread, the control thread (the controller is not
+ * internally synchronised). sw_create and sw_destroy allocate and may read a file: call them outside the control loop.
+ * sw_abi_version, sw_status_name, sw_phase_name and sw_fault_name are pure and may be called from any thread.
  *
  * Conventions: leg order LF, RF, LH, RH; joints per leg HAA, HFE, KFE; signs and zeros of the hyq-description URDF.
  * World frame: z up, gravity -z. Base frame: x forward, y left, z up. SI units throughout.
@@ -99,19 +99,18 @@ typedef struct sw_telemetry {
   double distance_walked_m; /**< estimated forward progress */
 } sw_telemetry;
 
-
 /** Running totals since sw_create. */
 typedef struct sw_counters {
-  uint64_t steps;                           /**< sw_step calls */
-  uint64_t status_ok;                       /**< sw_step returns by status */
+  uint64_t steps;     /**< sw_step calls */
+  uint64_t status_ok; /**< sw_step returns by status */
   uint64_t status_degraded;
   uint64_t status_safe_stop;
   uint64_t status_invalid_argument;
   uint64_t status_not_ready;
   uint64_t qp_solves;
   uint64_t qp_fallbacks;
-  uint64_t terrain_rejected;                /**< sw_set_terrain calls that returned an error */
-  uint64_t fault_ticks[SW_NUM_FAULT_BITS];  /**< sw_step calls with fault bit k set */
+  uint64_t terrain_rejected;               /**< sw_set_terrain calls that returned an error */
+  uint64_t fault_ticks[SW_NUM_FAULT_BITS]; /**< sw_step calls with fault bit k set */
 } sw_counters;
 
 /** More internals: the torque split of eq. 9-10, contacts, cones. */
@@ -136,19 +135,19 @@ typedef struct sw_telemetry_ext {
  * was certified against (friction pyramid |f·t_k| <= mu_row (f·n), k = 1, 2; f_min <= f·n <= f_max), so that a
  * verifier can recheck each force on these numbers. On the ticks between reduced-rate WBC updates: the last solve. */
 typedef struct sw_grf_record {
-  int32_t certified;        /**< the applied forces are this QP's certified answer (not a fallback) */
-  int32_t num_contacts;     /**< 0..4 */
-  int32_t leg[4];           /**< leg of each contact (LF, RF, LH, RH = 0..3); -1 beyond num_contacts */
-  double force_W[4][3];     /**< the QP's forces, N */
-  double normal_W[4][3];    /**< the surface normals of the rows */
-  double tangent1_W[4][3];  /**< the pyramid's tangents (t1 along the walking direction, t2 = n x t1) */
+  int32_t certified;       /**< the applied forces are this QP's certified answer (not a fallback) */
+  int32_t num_contacts;    /**< 0..4 */
+  int32_t leg[4];          /**< leg of each contact (LF, RF, LH, RH = 0..3); -1 beyond num_contacts */
+  double force_W[4][3];    /**< the QP's forces, N */
+  double normal_W[4][3];   /**< the surface normals of the rows */
+  double tangent1_W[4][3]; /**< the pyramid's tangents (t1 along the walking direction, t2 = n x t1) */
   double tangent2_W[4][3];
-  double mu_row[4];         /**< mu' of the pyramid rows (mu, or mu / sqrt 2 for the inscribed pyramid) */
-  double f_min_N[4];        /**< normal-force bounds of the rows, N */
+  double mu_row[4];  /**< mu' of the pyramid rows (mu, or mu / sqrt 2 for the inscribed pyramid) */
+  double f_min_N[4]; /**< normal-force bounds of the rows, N */
   double f_max_N[4];
-  int32_t diamond;          /**< 1: the diamond pyramid |f·t1| + |f·t2| <= mu_row (f·n); 0: the square one above */
-  double kkt_tolerance;     /**< the tolerance the certificate holds to (row violation <= tol (1 + max(|f|, |C||f|))) */
-  double kkt_residual;      /**< the certificate's residual of this answer */
+  int32_t diamond;      /**< 1: the diamond pyramid |f·t1| + |f·t2| <= mu_row (f·n); 0: the square one above */
+  double kkt_tolerance; /**< the tolerance the certificate holds to (row violation <= tol (1 + max(|f|, |C||f|))) */
+  double kkt_residual;  /**< the certificate's residual of this answer */
 } sw_grf_record;
 
 /** The latest move-CoM target of the static walk and what it was planned from (SW-ABI-041): the three stance
@@ -157,15 +156,15 @@ typedef struct sw_grf_record {
  * target. */
 typedef struct sw_step_plan {
   uint64_t sequence;
-  int32_t swing_leg;             /**< the leg the target prepares to lift */
+  int32_t swing_leg; /**< the leg the target prepares to lift */
   int32_t stance_leg[3];
-  double stance_p_W[3][3];       /**< contact points (foot centre - r n), m */
-  double com_target_W[3];        /**< the target (z: the reach-limited height) */
-  double stability_margin_m;     /**< d of Fig. 10 (configuration) */
-  double triangle_margin_m;      /**< claimed: the target's distance inside the projected stance triangle */
-  double region_margin_m;        /**< claimed: its distance inside the support region (-inf: no region) */
+  double stance_p_W[3][3];   /**< contact points (foot centre - r n), m */
+  double com_target_W[3];    /**< the target (z: the reach-limited height) */
+  double stability_margin_m; /**< d of Fig. 10 (configuration) */
+  double triangle_margin_m;  /**< claimed: the target's distance inside the projected stance triangle */
+  double region_margin_m;    /**< claimed: its distance inside the support region (-inf: no region) */
   int32_t region_valid;
-  int32_t num_region_vertices;   /**< 0..32 */
+  int32_t num_region_vertices;    /**< 0..32 */
   double region_vertex_xy[32][2]; /**< the support region, counter-clockwise, m */
 } sw_step_plan;
 

@@ -117,7 +117,7 @@ int32_t sw_step(sw_controller* c, const sw_sensors* s, sw_command* out) {
     return SW_ERR_INVALID_ARGUMENT;
   }
   tick::Command command;
-  tick::Status status;
+  tick::Status status = tick::Status::kInvalidArgument;
   if (s == nullptr || out == nullptr) {
     status = tick::reject_step(c->model, c->data, command);
   } else {

@@ -131,10 +131,11 @@ class ProgressPrinter {
 std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (const char c : s) {
-    if (c == '\'')
+    if (c == '\'') {
       q += "'\\''";
-    else
+    } else {
       q += c;
+    }
   }
   return q + "'";
 }
@@ -161,16 +162,17 @@ GrooveCommand parse_groove_command(const Args& args) {
     };
     if (a == "--terrain") {
       const std::string_view v = value();
-      if (v == "flat")
+      if (v == "flat") {
         o.terrain = harness::TerrainKind::kFlat;
-      else if (v == "slope")
+      } else if (v == "slope") {
         o.terrain = harness::TerrainKind::kSlope;
-      else if (v == "slope-up")
+      } else if (v == "slope-up") {
         o.terrain = harness::TerrainKind::kSlopeUp;
-      else if (v == "groove")
+      } else if (v == "groove") {
         o.terrain = harness::TerrainKind::kGroove;
-      else
+      } else {
         throw UsageError("--terrain expects flat, slope, slope-up or groove, got '" + std::string(v) + "'");
+      }
     } else if (a == "--angle") {
       o.angle_deg = parse_number(a, value());
     } else if (a == "--mu-sim") {
@@ -179,22 +181,24 @@ GrooveCommand parse_groove_command(const Args& args) {
       o.mu_ctrl = parse_number(a, value());
     } else if (a == "--torque-limits") {
       const std::string_view v = value();
-      if (v == "on")
+      if (v == "on") {
         o.torque_limits = harness::TorqueLimitMode::kOn;
-      else if (v == "off")
+      } else if (v == "off") {
         o.torque_limits = harness::TorqueLimitMode::kOff;
-      else if (v == "lever")
+      } else if (v == "lever") {
         o.torque_limits = harness::TorqueLimitMode::kLever;
-      else
+      } else {
         throw UsageError("--torque-limits expects on, off or lever, got '" + std::string(v) + "'");
+      }
     } else if (a == "--torque-handling") {
       const std::string_view v = value();
-      if (v == "rows")
+      if (v == "rows") {
         o.torque_rows = true;
-      else if (v == "cost")
+      } else if (v == "cost") {
         o.torque_rows = false;
-      else
+      } else {
         throw UsageError("--torque-handling expects rows or cost, got '" + std::string(v) + "'");
+      }
     } else if (a == "--preset") {
       const std::string v(value());
       if (v != "default" && v != "paper") throw UsageError("--preset expects default or paper, got '" + v + "'");
@@ -221,12 +225,13 @@ GrooveCommand parse_groove_command(const Args& args) {
       o.normal_error_deg = parse_number(a, value());
     } else if (a == "--normal-error-mode") {
       const std::string_view v = value();
-      if (v == "steeper")
+      if (v == "steeper") {
         o.normal_error_mode = harness::NormalErrorMode::kSteeper;
-      else if (v == "roll")
+      } else if (v == "roll") {
         o.normal_error_mode = harness::NormalErrorMode::kRoll;
-      else
+      } else {
         throw UsageError("--normal-error-mode expects steeper or roll, got '" + std::string(v) + "'");
+      }
     } else if (a == "--max-time") {
       o.max_time_s = parse_number(a, value());
       if (!(o.max_time_s > 0.0)) throw UsageError("--max-time expects a positive number of seconds");
@@ -276,9 +281,10 @@ void print_result(const harness::RunOptions& o, const harness::RunResult& r) {
       "groove: max stance slip %.4f m  fell %s  min cone margin %.1f N (desired %.1f N)  feedback ratio "
       "%.3f\n",
       g.max_stance_slip_m, g.fell ? "yes" : "no", g.min_cone_margin_N, g.min_cone_margin_des_N, g.feedback_ratio);
-  for (const harness::Criterion& c : g.criteria)
+  for (const harness::Criterion& c : g.criteria) {
     std::printf("  %-16s %-4s %.6g %s %.6g  %s\n", c.name.c_str(), c.pass ? "ok" : "FAIL", c.value, c.relation.c_str(),
                 c.threshold, c.detail.c_str());
+  }
   if (!r.controller_error.empty()) std::printf("groove: controller: %s\n", r.controller_error.c_str());
   if (r.walk_status != SW_OK)
     std::printf("groove: sw_walk was not accepted (status %d): the robot stood for the whole run\n", r.walk_status);

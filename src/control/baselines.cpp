@@ -58,10 +58,11 @@ void apply_baseline(ControllerVariant variant, const BaselineGains& gains, const
   const double kp = high ? gains.kp_high : gains.kp_low;
   const double kd = high ? gains.kd_high : gains.kd_low;
   out.tau_pd = kp * (out.q_ref - in.q) + kd * (out.qd_ref - in.qd);
-  if (high)
+  if (high) {
     out.tau_ff.setZero();
-  else
+  } else {
     out.tau_ff = floating_base_gravity_compensation(model, in.q, in.R_WB, in.stance, in.normal_W);
+  }
   bool any = false;
   for (int j = 0; j < kNumJoints; ++j) {
     const double t = out.tau_ff[j] + out.tau_pd[j];
@@ -71,10 +72,11 @@ void apply_baseline(ControllerVariant variant, const BaselineGains& gains, const
     any = any || sat;
     out.tau[j] = std::clamp(t, -lim, lim);
   }
-  if (any)
+  if (any) {
     out.faults |= kFaultTorqueSaturation;
-  else
+  } else {
     out.faults &= ~static_cast<std::uint32_t>(kFaultTorqueSaturation);
+  }
 }
 
 }  // namespace steepwalk::control

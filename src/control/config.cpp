@@ -51,15 +51,17 @@ void ControllerConfig::validate() const {
   check("mu", mu, kPositive);
   check_vec<6>("wrench_weights", wrench_weights, kPositive);
   check("alpha", alpha, kPositive);
-  if (!base::is_named(base::names(kRegularizationNames), regularization))
+  if (!base::is_named(base::names(kRegularizationNames), regularization)) {
     fail("regularization", base::format_number(static_cast<int>(regularization)),
          base::names_list(base::names(kRegularizationNames)));
+  }
   check_vec<3>("torque_weights", torque_weights, kPositive);
   check("normal_alignment_kt1", normal_alignment_kt1, kPositive);
   check("normal_alignment_kt2", normal_alignment_kt2, kPositive);
-  if (!base::is_named(base::names(kFrictionPyramidNames), friction_pyramid))
+  if (!base::is_named(base::names(kFrictionPyramidNames), friction_pyramid)) {
     fail("friction_pyramid", base::format_number(static_cast<int>(friction_pyramid)),
          base::names_list(base::names(kFrictionPyramidNames)));
+  }
   check("walk_tangent_weight", walk_tangent_weight, kNonNegative);
   check("f_min_N", f_min_N, kNonNegative);
   check("f_max_mass_multiple", f_max_mass_multiple, kPositive);
@@ -68,26 +70,34 @@ void ControllerConfig::validate() const {
   if (com_offset_B) check_vec<3>("com_offset_B", *com_offset_B, Range::closed(-1.0, 1.0));
   if (inertia_B) {
     const Mat3& I = *inertia_B;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
         if (!std::isfinite(I(r, c)))
           fail(base::indexed("inertia_B", r, c), base::format_number(I(r, c)), "finite numbers");
-    for (int r = 0; r < 3; ++r)
-      for (int c = r + 1; c < 3; ++c)
-        if (std::abs(I(r, c) - I(c, r)) > 1e-9 * (1.0 + I.cwiseAbs().maxCoeff()))
+      }
+    }
+    for (int r = 0; r < 3; ++r) {
+      for (int c = r + 1; c < 3; ++c) {
+        if (std::abs(I(r, c) - I(c, r)) > 1e-9 * (1.0 + I.cwiseAbs().maxCoeff())) {
           fail(base::indexed("inertia_B", r, c), base::format_number(I(r, c)),
                "a symmetric matrix (" + base::indexed("inertia_B", c, r) + " = " + base::format_number(I(c, r)) + ")");
+        }
+      }
+    }
     const Eigen::SelfAdjointEigenSolver<Mat3> eig(I, Eigen::EigenvaluesOnly);
-    if (!(eig.eigenvalues()[0] > 0.0))
+    if (!(eig.eigenvalues()[0] > 0.0)) {
       fail("inertia_B", "a matrix with smallest eigenvalue " + base::format_number(eig.eigenvalues()[0]),
            "symmetric positive definite matrices");
+    }
   }
   check_vec<3>("kp_stance", kp_stance, kNonNegative);
   check_vec<3>("kd_stance", kd_stance, kNonNegative);
   check("k_swing", k_swing, kPositive);
   check("d_swing", d_swing, kNonNegative);
-  if (!base::is_named(base::names(kSwingGainsNames), swing_gains))
-    fail("swing_gains", base::format_number(static_cast<int>(swing_gains)), base::names_list(base::names(kSwingGainsNames)));
+  if (!base::is_named(base::names(kSwingGainsNames), swing_gains)) {
+    fail("swing_gains", base::format_number(static_cast<int>(swing_gains)),
+         base::names_list(base::names(kSwingGainsNames)));
+  }
   check("swing_bandwidth_rad_s", swing_bandwidth_rad_s, Range::open_closed(0.0, 200.0));
   check("swing_damping_ratio", swing_damping_ratio, Range::closed(0.1, 5.0));
   check("torque_slew_limit_Nm_per_s", torque_slew_limit_Nm_per_s, kPositiveOrInf);

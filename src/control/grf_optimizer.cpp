@@ -332,9 +332,10 @@ const GrfResult& GrfOptimizer::solve(const GrfScene& scene, bool warm_start) noe
     }
   }
   torque_rows_active_ = false;
-  if (result_.torque_rows_used && r->status == qp::Status::kSolved)
+  if (result_.torque_rows_used && r->status == qp::Status::kSolved) {
     for (const qp::ActiveConstraint& a : dense_->active_set())
       if (a.index >= m_ && a.index < m_full_) torque_rows_active_ = true;
+  }
   result_.qp_status = r->status;
   result_.certified = r->status == qp::Status::kSolved;
   result_.iterations = iterations;

@@ -151,11 +151,10 @@ void WholeBodyController::damping_only(const ControlInput& in, ControlOutput& ou
   ++counters_.invalid_inputs;
 }
 
-const WholeBodyController::StanceReference& WholeBodyController::stance_reference(Leg l,
-                                                                                  const Vec3& p_B) noexcept {
+const WholeBodyController::StanceReference& WholeBodyController::stance_reference(Leg l, const Vec3& p_B) noexcept {
   StanceReference& r = stance_ref_[static_cast<std::size_t>(l)];
   if (r.valid && r.p_B == p_B) return r;  // the same foot target (a still desired pose): the same answer
-  model::LegKinematics k;  // the leg at its reference (the IK fills it from its own cosines and sines)
+  model::LegKinematics k;                 // the leg at its reference (the IK fills it from its own cosines and sines)
   r.q_ref.setZero();
   r.status = model_.inverse_kinematics(l, p_B, r.q_ref, &k);
   r.J = k.J_B;
@@ -270,10 +269,11 @@ void WholeBodyController::solve_grf(const ControlInput& in, const model::RobotKi
   }
 
   // Remark 4: a residual that stays large means the terrain cannot hold the robot.
-  if (out.wrench_residual > config_.wrench_residual_threshold * mass_ * 9.81)
+  if (out.wrench_residual > config_.wrench_residual_threshold * mass_ * 9.81) {
     ++consecutive_residual_;
-  else
+  } else {
     consecutive_residual_ = 0;
+  }
   have_held_ = true;
 }
 
@@ -413,8 +413,8 @@ void WholeBodyController::compute(const ControlInput& in, const model::RobotKine
         }
       }
       const StanceReference& ref = stance_reference(l, p_B);
-      const bool solved = ref.status == model::HyqModel::IkStatus::kOk ||
-                          ref.status == model::HyqModel::IkStatus::kOutsideJointLimits;
+      const bool solved =
+          ref.status == model::HyqModel::IkStatus::kOk || ref.status == model::HyqModel::IkStatus::kOutsideJointLimits;
       const Vec3 q_ref = solved ? ref.q_ref : q_leg;  // unreachable: hold the measured angles
       Vec3 qd_ref = Vec3::Zero();
       if (ref.status != model::HyqModel::IkStatus::kOk) out.faults |= kFaultReferenceIk;

@@ -44,9 +44,9 @@ double poison(double x) noexcept { return x - x; }
 }  // namespace
 
 bool StateEstimator::state_is_finite(const EstimatorState& st, const Filter& f) noexcept {
-  double acc = poison(st.base_pos_W) + poison(st.base_vel_W) + poison(st.R_WB) + poison(st.omega_W) +
-               poison(st.com_W) + poison(st.com_vel_W) + poison(st.heading_W) + poison(st.distance_walked_m) +
-               poison(st.time_s) + poison(f.com_B) + poison(f.start_pos_W);
+  double acc = poison(st.base_pos_W) + poison(st.base_vel_W) + poison(st.R_WB) + poison(st.omega_W) + poison(st.com_W) +
+               poison(st.com_vel_W) + poison(st.heading_W) + poison(st.distance_walked_m) + poison(st.time_s) +
+               poison(f.com_B) + poison(f.start_pos_W);
   for (std::size_t i = 0; i < kNumLegs; ++i) {
     acc += poison(st.foot_force_W[i]) + poison(st.normal_force_N[i]) + poison(st.foot_pos_W[i]) +
            poison(st.foot_slip_speed[i]) + poison(f.anchor_W[i]) + poison(f.normal_W[i]) + poison(f.slip_vel_W[i]);

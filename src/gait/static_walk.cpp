@@ -79,11 +79,13 @@ void GaitConfig::validate() const {
     const std::string key = base::indexed("gait_sequence", static_cast<int>(i));
     if (!base::is_named(base::names(model::kLegNames), gait_sequence[i]))
       base::fail_range(who, key, base::format_number(static_cast<int>(gait_sequence[i])), "one of LF, RF, LH, RH");
-    for (std::size_t j = 0; j < i; ++j)
-      if (gait_sequence[j] == gait_sequence[i])
-        base::fail_range(who, key, model::leg_name(gait_sequence[i]),
-                         "a permutation of LF, RF, LH, RH (repeats " +
-                             base::indexed("gait_sequence", static_cast<int>(j)) + ")");
+    for (std::size_t j = 0; j < i; ++j) {
+      if (gait_sequence[j] == gait_sequence[i]) {
+        base::fail_range(
+            who, key, model::leg_name(gait_sequence[i]),
+            "a permutation of LF, RF, LH, RH (repeats " + base::indexed("gait_sequence", static_cast<int>(j)) + ")");
+      }
+    }
   }
   base::require_in(who, "step_length_offset_m", step_length_offset_m, Range::closed(0.0, 1.0));
   base::require_in(who, "step_height_m", step_height_m, Range::open_closed(0.0, 1.0));
@@ -95,13 +97,11 @@ void GaitConfig::validate() const {
 }
 
 StaticWalk::StaticWalk(const control::ControllerConfig& cc, const GaitConfig& gc, const model::HyqModel& m)
-    : cc_(cc),
-      gc_(gc),
-      model_(m),
-      f_max_default_(cc.f_max_mass_multiple * m.total_mass()),
-      planner_(cc, gc, m) {}
+    : cc_(cc), gc_(gc), model_(m), f_max_default_(cc.f_max_mass_multiple * m.total_mass()), planner_(cc, gc, m) {}
 
-Vec3 StaticWalk::contact_point_W(const GaitInput& in, int leg) const noexcept { return planner_.contact_point_W(in, leg); }
+Vec3 StaticWalk::contact_point_W(const GaitInput& in, int leg) const noexcept {
+  return planner_.contact_point_W(in, leg);
+}
 
 void StaticWalk::reset(const GaitInput& in) noexcept {
   if (!input_usable(in)) {
@@ -191,7 +191,7 @@ Vec3 StaticWalk::plan_com_target(const GaitInput& in, Leg swing_leg) noexcept {
   planner_.begin(in, swing_leg, z, heading_W_, R_des_);
   planner_.finish();
   use_plan(planner_.plan());
-  const Vec3 target = planner_.plan().com_target_W;
+  Vec3 target = planner_.plan().com_target_W;
   planner_.cancel();
   return target;
 }
@@ -349,9 +349,10 @@ void StaticWalk::start_swing(const GaitInput& in) noexcept {
   V[0].setZero();
   V[4] = -gc_.search_speed_m_s * n;  // arrive moving as the search would go on, so the search starts smoothly
   for (std::size_t k = 1; k < 4; ++k) V[k] = (K[k + 1] - K[k - 1]) / (swing_knot_s_[k + 1] - swing_knot_s_[k - 1]);
-  for (std::size_t k = 0; k < 4; ++k)
+  for (std::size_t k = 0; k < 4; ++k) {
     swing_seg_[k].set(K[k], V[k], Vec3::Zero(), K[k + 1], V[k + 1], Vec3::Zero(),
                       swing_knot_s_[k + 1] - swing_knot_s_[k]);
+  }
   searching_ = false;
   (void)swing_joint_reference(in, p0, Vec3::Zero(), Vec3::Zero());
   phase_ = Phase::kSwing;
@@ -465,10 +466,11 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
     case Phase::kStand:
       if (walking_ && (halt_ || no_ground_ || leg_held_)) walking_ = false;
       if (walking_) {
-        if (travelled_ >= distance_target_)
+        if (travelled_ >= distance_target_) {
           walking_ = false;
-        else
+        } else {
           start_step(in);
+        }
       }
       break;
     case Phase::kMoveCom:
@@ -529,14 +531,17 @@ void StaticWalk::update(const GaitInput& in, control::ControlInput& ctrl) noexce
       SearchStop stop = depth > gc_.search_limit_m ? SearchStop::kSearchLimit : SearchStop::kNone;
       if (stop == SearchStop::kNone) {
         const model::JointVector q_prev = q_swing_ref_;
-        if (!swing_joint_reference(in, p, v, Vec3::Zero()))
+        if (!swing_joint_reference(in, p, v, Vec3::Zero())) {
           stop = SearchStop::kWorkspace;
-        else if (model_.jacobian_sigma_min(static_cast<Leg>(leg_), leg_vec(q_swing_ref_, leg_)) < gc_.sigma_min_stop_m)
+        } else if (model_.jacobian_sigma_min(static_cast<Leg>(leg_), leg_vec(q_swing_ref_, leg_)) <
+                   gc_.sigma_min_stop_m) {
           stop = SearchStop::kSigmaMin;
-        if (stop != SearchStop::kNone)
+        }
+        if (stop != SearchStop::kNone) {
           q_swing_ref_ = q_prev;  // hold the last good reference
-        else
+        } else {
           swing_ref_W_ = p;
+        }
       }
       if (stop != SearchStop::kNone) {
         search_stop_ = stop;
@@ -597,11 +602,12 @@ void StaticWalk::write_output(double t, control::ControlInput& ctrl) noexcept {
   ctrl.q_swing_ref = q_swing_ref_;
   ctrl.qd_swing_ref.setZero();
   ctrl.qdd_swing_ref.setZero();
-  for (int leg = 0; leg < model::kNumLegs; ++leg)
+  for (int leg = 0; leg < model::kNumLegs; ++leg) {
     if (!stance_[static_cast<std::size_t>(leg)]) {
       ctrl.qd_swing_ref.segment<3>(3 * leg) = qd_swing_ref_.segment<3>(3 * leg);
       ctrl.qdd_swing_ref.segment<3>(3 * leg) = qdd_swing_ref_.segment<3>(3 * leg);
     }
+  }
 }
 
 }  // namespace steepwalk::gait

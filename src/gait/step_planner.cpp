@@ -22,8 +22,8 @@ control::GrfSettings check_settings(const control::ControllerConfig& cc) noexcep
   return s;
 }
 
-constexpr double kMatchFoot_m = 0.01;   // the stance feet of a plan made ahead still match within this
-constexpr double kMatchNormal = 0.01;   // and their normals within this (Euclidean)
+constexpr double kMatchFoot_m = 0.01;  // the stance feet of a plan made ahead still match within this
+constexpr double kMatchNormal = 0.01;  // and their normals within this (Euclidean)
 constexpr double kMatchHeight_m = 1e-9;
 
 }  // namespace
@@ -141,14 +141,15 @@ void StepPlanner::claim_margins() noexcept {
     const std::size_t k = static_cast<std::size_t>(c++);
     plan_.stance_leg[k] = l;
     plan_.stance_p_W[k] = contacts_[k].p_W;
-    tri[k] = geometry::project(geometry::Point3<double>{contacts_[k].p_W.x(), contacts_[k].p_W.y(), contacts_[k].p_W.z()});
+    tri[k] =
+        geometry::project(geometry::Point3<double>{contacts_[k].p_W.x(), contacts_[k].p_W.y(), contacts_[k].p_W.z()});
   }
   const std::array<geometry::Point2<double>, 3> ccw = geometry::counter_clockwise(tri);
-  plan_.triangle_margin_m =
-      geometry::margin(ccw.data(), 3, geometry::Point2<double>{target_.x(), target_.y()}, kMinRegionEdgeLength2,
-                       [](double x) { return std::sqrt(x); }, -std::numeric_limits<double>::infinity());
-  plan_.region_margin_m = plan_.region.valid ? plan_.region.inside_margin(target_)
-                                             : -std::numeric_limits<double>::infinity();
+  plan_.triangle_margin_m = geometry::margin(
+      ccw.data(), 3, geometry::Point2<double>{target_.x(), target_.y()}, kMinRegionEdgeLength2,
+      [](double x) { return std::sqrt(x); }, -std::numeric_limits<double>::infinity());
+  plan_.region_margin_m =
+      plan_.region.valid ? plan_.region.inside_margin(target_) : -std::numeric_limits<double>::infinity();
 }
 
 void StepPlanner::place_target() noexcept {
@@ -162,14 +163,17 @@ void StepPlanner::place_target() noexcept {
   // points projected on the plane orthogonal to gravity), along that edge's inward normal (docs/gait.md); the
   // geometry of support_geometry.hpp (SW-GAIT-030), which verification/ rechecks exactly.
   std::array<geometry::Point2<double>, 3> tri{};
-  for (std::size_t i = 0; i < 3; ++i)
-    tri[i] = geometry::project(geometry::Point3<double>{contacts_[i].p_W.x(), contacts_[i].p_W.y(), contacts_[i].p_W.z()});
+  for (std::size_t i = 0; i < 3; ++i) {
+    tri[i] =
+        geometry::project(geometry::Point3<double>{contacts_[i].p_W.x(), contacts_[i].p_W.y(), contacts_[i].p_W.z()});
+  }
   const geometry::Point2<double> t =
       geometry::com_target(tri, gc_.stability_margin_m, [](double x) { return std::sqrt(x); });
   target_ = Vec2(t.x, t.y);
   centre_ = region.centroid();
   // A narrow region: walk the target towards the centroid until it is region_margin_m inside (or at it).
-  for (int k = 0; k < 40 && region.inside_margin(target_) < gc_.region_margin_m; ++k) target_ += 0.25 * (centre_ - target_);
+  for (int k = 0; k < 40 && region.inside_margin(target_) < gc_.region_margin_m; ++k)
+    target_ += 0.25 * (centre_ - target_);
 }
 
 bool StepPlanner::check(const std::array<RegionContact, 3>& contacts, const Vec3& heading_W,

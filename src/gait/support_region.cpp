@@ -221,8 +221,9 @@ double SupportRegion::inside_margin(const Vec2& p) const noexcept {
   const int n = std::clamp(num_vertices, 0, kMaxRegionVertices);
   for (int i = 0; i < n; ++i)
     v[static_cast<std::size_t>(i)] = {vertex[static_cast<std::size_t>(i)].x(), vertex[static_cast<std::size_t>(i)].y()};
-  return geometry::margin(v.data(), n, geometry::Point2<double>{p.x(), p.y()}, kMinRegionEdgeLength2,
-                          [](double x) { return std::sqrt(x); }, -std::numeric_limits<double>::infinity());
+  return geometry::margin(
+      v.data(), n, geometry::Point2<double>{p.x(), p.y()}, kMinRegionEdgeLength2, [](double x) { return std::sqrt(x); },
+      -std::numeric_limits<double>::infinity());
 }
 
 Vec2 SupportRegion::centroid() const noexcept {

@@ -24,6 +24,7 @@ namespace detail {
 void write_message(std::array<char, 256>& buf, const char* fmt, ...) noexcept {
   va_list args;
   va_start(args, fmt);
+  // NOLINTNEXTLINE(clang-analyzer-valist.Uninitialized): va_start above; the analyzer misses it through glibc's macro
   std::vsnprintf(buf.data(), buf.size(), fmt, args);
   va_end(args);
 }

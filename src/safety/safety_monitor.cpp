@@ -10,6 +10,7 @@
 namespace steepwalk::safety {
 
 // The bit values are the ABI's (the monitor's faults go into sw_command.faults unchanged).
+// NOLINTNEXTLINE(misc-redundant-expression): the macros against their literal values, which the bit table relies on
 static_assert(SW_FAULT_SENSOR_NONFINITE == 1u << 0 && SW_FAULT_LATCHED == 1u << 12 && SW_NUM_FAULT_BITS == 20);
 static_assert(static_cast<int>(Level::kSafeStop) + 1 == kNumLevels);
 

@@ -217,8 +217,10 @@ void check_keys_unique(const YAML::Node& map, const std::string& where) {
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string key = it->first.as<std::string>();
     // A repeated key would silently replace the first one (e.g. a harness-written `model:` and the operator's).
-    for (const std::string& k : seen)
+    for (const std::string& k : seen) {
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): the error path of a load, once, outside the tick
       if (k == key) throw std::invalid_argument(std::string(kWho) + ": duplicate key '" + where + key + "'");
+    }
     seen.push_back(key);
   }
 }
@@ -245,12 +247,14 @@ void check_known_keys(const YAML::Node& map, const std::string& section) {
       for (const std::string& k : keys_of<std::remove_cvref_t<decltype(s)>>())
         if (k == key) home = other;
     });
+    // NOLINTBEGIN(performance-inefficient-string-concatenation): the error path of a load, once, outside the tick
     if (!home.empty()) {
       throw std::invalid_argument(std::string(kWho) + ": unknown key '" + section + "." + key +
                                   "'; it is a key of the " + home + " section (" + home + "." + key + ")");
     }
     throw std::invalid_argument(std::string(kWho) + ": unknown key '" + section + "." + key + "'; known keys of '" +
                                 section + "': " + list(known));
+    // NOLINTEND(performance-inefficient-string-concatenation)
   }
 }
 

@@ -1,4 +1,5 @@
-// steepwalk::control — the paper's three baseline controllers (Sec. 4.2.4), for the comparisons of the acceptance walks (SW-HARN-014).
+// steepwalk::control — the paper's three baseline controllers (Sec. 4.2.4), for the comparisons of the acceptance walks
+// (SW-HARN-014).
 //
 // The baselines reuse the whole-body controller's references (the closed-form stance references of Sec. 3.1 and
 // the gait's swing references, ControlOutput::q_ref/qd_ref) and replace only the torque law:
@@ -19,10 +20,10 @@
 namespace steepwalk::control {
 
 enum class ControllerVariant : int {
-  kWbc = 0,                   ///< the paper's controller (the default)
-  kHighGainPd = 1,            ///< baseline (1)
-  kFlatNormals = 2,           ///< baseline (2)
-  kGravityCompensation = 3,   ///< baseline (3)
+  kWbc = 0,                  ///< the paper's controller (the default)
+  kHighGainPd = 1,           ///< baseline (1)
+  kFlatNormals = 2,          ///< baseline (2)
+  kGravityCompensation = 3,  ///< baseline (3)
 };
 inline constexpr std::array<base::Named<ControllerVariant>, 4> kVariantNames{{
     {ControllerVariant::kWbc, "wbc"},
@@ -45,7 +46,7 @@ struct BaselineGains {
 
 /// The keys of BaselineGains (base/fields.hpp): the `baseline` section of the tick's configuration.
 template <class Self, class V>
-  requires base::SectionOf<Self, BaselineGains>
+requires base::SectionOf<Self, BaselineGains>
 void visit_fields(Self& b, V&& v) {
   v("kp_high", b.kp_high);
   v("kd_high", b.kd_high);

@@ -10,6 +10,7 @@
 namespace steepwalk::control {
 
 /// Gravity of the world frame, m/s² (the paper's "+g" in eq. 1 is the upward vector −g_W).
+// NOLINTNEXTLINE(cert-err58-cpp): Eigen's fixed-size constructor neither allocates nor throws
 inline const Vec3 kGravityW{0.0, 0.0, -9.81};
 
 /// Rotation vector (axis·angle, angle ∈ [0, π]) of a rotation matrix: the e(·) of eq. 4. Accurate near 0 and π.

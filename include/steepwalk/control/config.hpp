@@ -95,8 +95,8 @@ struct ControllerConfig {
   /// 0.005, 302 with 0.01 and 471 with 0.05 (beyond 300 the safety monitor's measured-torque range,
   /// max_joint_torque_Nm, stops the robot: the 18 s "fall" of κ = 0.05 there). 0 = the paper's W.
   double walk_tangent_weight = 0.005;
-  double f_min_N = 0.0;                   ///< default lower bound on each normal force, N (≥ 0)
-  double f_max_mass_multiple = 10.0;      ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
+  double f_min_N = 0.0;               ///< default lower bound on each normal force, N (≥ 0)
+  double f_max_mass_multiple = 10.0;  ///< default upper bound f_max = this · m, N (the paper's "10m"; > 0)
   /// Add |τ_ff,i| ≤ torque_limit_row_fraction · τ_max(q) as hard QP rows. On by default: the acceptance walks run
   /// with it, and with the paper's cost-only handling (Sec. 5.3, `preset: paper`) HyQ's lone hind HAA saturates at
   /// 150 N m in the 50° groove and the walk stalls (docs/groove.md).
@@ -146,12 +146,11 @@ struct ControllerConfig {
 
   /// Throws std::invalid_argument naming the key, the value and the allowed range of the first bad parameter.
   void validate() const;
-
 };
 
 /// The keys of a ControllerConfig (base/fields.hpp), in the order of docs/configuration.md.
 template <class Self, class V>
-  requires base::SectionOf<Self, ControllerConfig>
+requires base::SectionOf<Self, ControllerConfig>
 void visit_fields(Self& c, V&& v) {
   v("kp_com", c.kp_com);
   v("kd_com", c.kd_com);

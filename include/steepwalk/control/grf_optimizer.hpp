@@ -107,7 +107,8 @@ void contact_tangents(const Vec3& normal_W, const Vec3& walk_direction_W, Vec3& 
 /// row); the smallest is returned (N). ≥ 0 ⇔ inside the pyramid and the bounds. The pyramid slack is
 /// μ' f_n − max(|f·t₁|, |f·t₂|) for the square pyramids and μ' f_n − |f·t₁| − |f·t₂| for the diamond.
 [[nodiscard]] double contact_margin(const GrfContact& c, const Vec3& t1_W, const Vec3& t2_W, double mu_eff,
-                                    const Vec3& f_W, FrictionPyramid pyramid = FrictionPyramid::kCircumscribed) noexcept;
+                                    const Vec3& f_W,
+                                    FrictionPyramid pyramid = FrictionPyramid::kCircumscribed) noexcept;
 
 /// A point of the contact set near f in the contact frame (t₁, t₂, n): the normal component clamped to
 /// [f_min, f_max] (to f_max if the bounds cross), then for the square pyramids each tangential component clamped

@@ -23,7 +23,8 @@ namespace steepwalk::control {
 /// (M = Σ_k m_k J_v,kᵀ J_v,k + J_ω,kᵀ R_k I_k R_kᵀ J_ω,k over the links k, J of each link's CoM).
 [[nodiscard]] Mat3 leg_mass_matrix(const model::HyqModel& model, model::Leg leg, const Vec3& q_leg) noexcept;
 /// The same from the leg's kinematics at its configuration (its link frames; no forward kinematics of its own).
-[[nodiscard]] Mat3 leg_mass_matrix(const model::HyqModel& model, model::Leg leg, const model::LegKinematics& k) noexcept;
+[[nodiscard]] Mat3 leg_mass_matrix(const model::HyqModel& model, model::Leg leg,
+                                   const model::LegKinematics& k) noexcept;
 
 /// Swing-leg joint torques of one leg, split as the controller reports them (tau = tau_ff + tau_pd).
 struct SwingTorques {
@@ -41,8 +42,8 @@ struct SwingTorques {
 /// The same from the leg's kinematics at q (k) and its gravity torques g(q) (gravity_torques), as one tick shares
 /// them (SW-TICK-003).
 [[nodiscard]] SwingTorques swing_leg_torques(const ControllerConfig& config, const model::HyqModel& model,
-                                             model::Leg leg, const model::LegKinematics& k,
-                                             const Vec3& gravity_torques, const Vec3& qd, const Vec3& q_ref,
-                                             const Vec3& qd_ref, const Vec3& qdd_ref) noexcept;
+                                             model::Leg leg, const model::LegKinematics& k, const Vec3& gravity_torques,
+                                             const Vec3& qd, const Vec3& q_ref, const Vec3& qd_ref,
+                                             const Vec3& qdd_ref) noexcept;
 
 }  // namespace steepwalk::control

@@ -117,7 +117,7 @@ struct ControllerCounters {
   std::uint64_t saturated_ticks = 0;
   std::uint64_t invalid_inputs = 0;
   std::uint64_t reference_ik_faults = 0;
-  std::uint64_t halts = 0;  ///< times the halt flag was raised
+  std::uint64_t halts = 0;                  ///< times the halt flag was raised
   std::uint64_t kinematics_mismatches = 0;  ///< a caller's RobotKinematics was not the input's: recomputed
 };
 
@@ -182,7 +182,8 @@ class WholeBodyController {
   void compute(const ControlInput& in, const model::RobotKinematics* kinematics, ControlOutput& out) noexcept;
   const model::RobotKinematics& kinematics_of(const ControlInput& in, const model::RobotKinematics* given) noexcept;
   // R_WB ∂p_contact/∂q_leg of a stance leg (eq. 9's J_i, f in W).
-  [[nodiscard]] Mat3 contact_jacobian_W(const ControlInput& in, const model::RobotKinematics& kin, int leg) const noexcept;
+  [[nodiscard]] Mat3 contact_jacobian_W(const ControlInput& in, const model::RobotKinematics& kin,
+                                        int leg) const noexcept;
   bool check_input(const ControlInput& in) const noexcept;
   void damping_only(const ControlInput& in, ControlOutput& out) noexcept;
   void solve_grf(const ControlInput& in, const model::RobotKinematics& kin, const CentroidalState& state,

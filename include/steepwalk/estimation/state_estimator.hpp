@@ -93,7 +93,7 @@ struct EstimatorConfig {
 
 /// The keys of an EstimatorConfig (base/fields.hpp), in the order of docs/estimation.md.
 template <class Self, class V>
-  requires base::SectionOf<Self, EstimatorConfig>
+requires base::SectionOf<Self, EstimatorConfig>
 void visit_fields(Self& c, V&& v) {
   v("contact_on_N", c.contact_on_N);
   v("contact_off_N", c.contact_off_N);

@@ -74,7 +74,7 @@ struct GaitConfig {
 
 /// The keys of a GaitConfig (base/fields.hpp), in the order of docs/gait.md.
 template <class Self, class V>
-  requires base::SectionOf<Self, GaitConfig>
+requires base::SectionOf<Self, GaitConfig>
 void visit_fields(Self& g, V&& v) {
   v("gait_sequence", g.gait_sequence, base::names(model::kLegNames));
   v("step_length_offset_m", g.step_length_offset_m);

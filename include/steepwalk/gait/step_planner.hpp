@@ -123,7 +123,8 @@ class StepPlanner {
  private:
   enum class Stage : int { kIdle, kRegion, kCheck, kHeight, kDone };
   bool check(const std::array<RegionContact, 3>& contacts, const Vec3& heading_W, const Vec3& com_W) noexcept;
-  void stance_contacts(const GaitInput& in, model::Leg swing_leg, std::array<RegionContact, 3>& contacts) const noexcept;
+  void stance_contacts(const GaitInput& in, model::Leg swing_leg,
+                       std::array<RegionContact, 3>& contacts) const noexcept;
   void place_target() noexcept;
   void claim_margins() noexcept;  // the final target's margins and the stance it was planned from
 

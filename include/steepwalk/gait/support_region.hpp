@@ -72,10 +72,10 @@ struct SupportRegion {
 };
 
 namespace detail {
-inline constexpr int kRegionGenerators = 4;                                // edges of one friction pyramid
-inline constexpr int kRegionLambda = 3 * kRegionGenerators;                // 12
-inline constexpr int kRegionStructural = kRegionLambda + 3 + 3;            // λ, f_max slacks, f_min slacks
-inline constexpr int kRegionRows = 4 + 3 + 3;                              // force (3), vertical moment, f_max, f_min
+inline constexpr int kRegionGenerators = 4;                              // edges of one friction pyramid
+inline constexpr int kRegionLambda = 3 * kRegionGenerators;              // 12
+inline constexpr int kRegionStructural = kRegionLambda + 3 + 3;          // λ, f_max slacks, f_min slacks
+inline constexpr int kRegionRows = 4 + 3 + 3;                            // force (3), vertical moment, f_max, f_min
 inline constexpr int kRegionCols = kRegionStructural + kRegionRows + 1;  // + artificials + right-hand side
 /// The standard-form LP of one region (its constraints; each direction d only changes the cost).
 struct RegionLp {
