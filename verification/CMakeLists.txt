@@ -43,7 +43,7 @@ if(STEEPWALK_BUILD_RELEASE_ONLY_TESTS AND TARGET steepwalk_harness)
     SOURCES collision/swing_collision_test.cpp
     LIBS steepwalk::harness steepwalk::sim steepwalk::gait steepwalk::model steepwalk_testing fcl
     ARGS -- ${PROJECT_BINARY_DIR}/tests/harness/acceptance/acceptance-out
-    REQS SW-VER-020 SW-VER-021 SW-HARN-017
+    REQS SW-VER-020 SW-VER-021 SW-VER-022 SW-VER-023 SW-HARN-017
     LABELS verification acceptance
     ENV "RC_PARAMS=seed=20261222 max_success=24"
     TIMEOUT 900)

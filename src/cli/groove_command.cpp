@@ -30,8 +30,10 @@ const std::string_view kGrooveUsage =
     "shin/thigh/trunk contact, no safe stop, >= 99.9 % of ticks SW_OK, every QP certified). Writes DIR/sim.csv and\n"
     "DIR/controller.csv (100 Hz), DIR/summary.json and DIR/report.html (docs/groove.md).\n"
     "\n"
-    "  --terrain T         flat | slope | slope-up | groove (default groove; slope rises towards +y, slope-up\n"
-    "                      towards +x, the walking direction)\n"
+    "  --terrain T         flat | slope | slope-up | groove | box-step (default groove; slope rises towards +y,\n"
+    "                      slope-up towards +x, the walking direction; box-step: flat ground and a box 0.6 m ahead,\n"
+    "                      0.6 m long, 2 m wide)\n"
+    "  --step-height H     the box step's height in m (default 0.05)\n"
     "  --angle DEG         groove wall or slope inclination in degrees (default 50)\n"
     "  --mu-sim M          friction coefficient of the simulated terrain (default 1.0)\n"
     "  --mu-ctrl M         friction coefficient the controller is given (default 0.5)\n"
@@ -170,9 +172,13 @@ GrooveCommand parse_groove_command(const Args& args) {
         o.terrain = harness::TerrainKind::kSlopeUp;
       } else if (v == "groove") {
         o.terrain = harness::TerrainKind::kGroove;
+      } else if (v == "box-step") {
+        o.terrain = harness::TerrainKind::kBoxStep;
       } else {
-        throw UsageError("--terrain expects flat, slope, slope-up or groove, got '" + std::string(v) + "'");
+        throw UsageError("--terrain expects flat, slope, slope-up, groove or box-step, got '" + std::string(v) + "'");
       }
+    } else if (a == "--step-height") {
+      o.box_step.height_m = parse_number(a, value());
     } else if (a == "--angle") {
       o.angle_deg = parse_number(a, value());
     } else if (a == "--mu-sim") {

@@ -1,12 +1,12 @@
-// Swing collisions with FCL (SW-VER-020, SW-VER-021): every planned swing of the acceptance walks (their
-// swings.csv: the swing leg's joint references, the controller's planned joint path, placed at the true base pose
-// every 5 ms) and of short walks over random grooves (30–65°) is checked with FCL's continuous collision against the
-// terrain, and every logged configuration for interference between the legs and the trunk.
+// Swing collisions with FCL (SW-VER-020 … 023): every planned swing of the acceptance walks (their swings.csv: the
+// swing leg's joint references, the controller's planned joint path, placed at the true base pose every 5 ms), of
+// short walks over random grooves (30–65°) and of walks over a box step is checked with FCL's continuous collision
+// against the terrain, and every logged configuration for interference between the legs and the trunk.
 //
 // Geometry: the simulator's collision shapes (sim::hyq_contact_spheres, whose sizes are documented assumptions):
 // the foot sphere, the thigh capsule (r 0.04 m, HFE to KFE), the shin capsule (r 0.02 m, KFE to 0.06 m short of the
 // foot centre), the trunk box. Terrain: the union of fcl::Halfspace solids (the V-groove z ≤ |y| tan θ is the union
-// of its two walls' half-spaces; flat ground and slopes are one).
+// of its two walls' half-spaces; flat ground and slopes are one; a box step adds an fcl::Box).
 //
 // Rules, per swing, between consecutive samples (fcl::continuousCollide, 10 sub-samples per 5 ms step, the links'
 // translation interpolated and their rotation the step's start: FCL's linear-motion interpolation needs a finite
@@ -127,19 +127,31 @@ std::array<LegPoses, 4> leg_poses(const RobotShapes& r, const std::array<double,
   return out;
 }
 
-// The terrain as FCL half-spaces (the solid ground is their union).
-std::vector<std::shared_ptr<fcl::Halfspaced>> terrain_solids(const std::string& kind, double angle_deg) {
-  const double a = angle_deg * kPi / 180.0;
-  std::vector<std::shared_ptr<fcl::Halfspaced>> h;
-  if (kind == "flat") {
-    h.push_back(std::make_shared<fcl::Halfspaced>(Vec3(0, 0, 1), 0.0));
-  } else if (kind == "groove") {
-    h.push_back(std::make_shared<fcl::Halfspaced>(Vec3(0, -std::sin(a), std::cos(a)), 0.0));  // wall y > 0
-    h.push_back(std::make_shared<fcl::Halfspaced>(Vec3(0, std::sin(a), std::cos(a)), 0.0));   // wall y < 0
-  } else if (kind == "slope") {
-    h.push_back(std::make_shared<fcl::Halfspaced>(Vec3(0, -std::sin(a), std::cos(a)), 0.0));
-  } else if (kind == "slope-up") {
-    h.push_back(std::make_shared<fcl::Halfspaced>(Vec3(-std::sin(a), 0, std::cos(a)), 0.0));
+// One solid of the terrain and its pose (the solid ground is the union of a terrain's solids).
+struct Solid {
+  std::shared_ptr<fcl::CollisionGeometryd> shape;
+  Tf pose = Tf::Identity();
+};
+// The terrain as FCL solids: half-spaces for planes, and the box of a box step.
+std::vector<Solid> terrain_solids(const harness::SwingLogData& d) {
+  const double a = d.angle_deg * kPi / 180.0;
+  std::vector<Solid> h;
+  const auto half = [&](const Vec3& n) { h.push_back({std::make_shared<fcl::Halfspaced>(n, 0.0), Tf::Identity()}); };
+  if (d.terrain == "flat") {
+    half(Vec3(0, 0, 1));
+  } else if (d.terrain == "groove") {
+    half(Vec3(0, -std::sin(a), std::cos(a)));  // wall y > 0
+    half(Vec3(0, std::sin(a), std::cos(a)));   // wall y < 0
+  } else if (d.terrain == "slope") {
+    half(Vec3(0, -std::sin(a), std::cos(a)));
+  } else if (d.terrain == "slope-up") {
+    half(Vec3(-std::sin(a), 0, std::cos(a)));
+  } else if (d.terrain == "box-step") {
+    half(Vec3(0, 0, 1));
+    const auto& b = d.box_step;  // x, length, width, height
+    Solid box{std::make_shared<fcl::Boxd>(b[1], b[2], b[3]), Tf::Identity()};
+    box.pose.translation() = Vec3(b[0] + 0.5 * b[1], 0.0, 0.5 * b[3]);
+    h.push_back(box);
   }
   return h;
 }
@@ -150,12 +162,11 @@ struct Stats {
   std::string first_hit;
 };
 
-bool ccd_hits(const fcl::CollisionGeometryd* shape, const Tf& a, const Tf& b, const fcl::Halfspaced& ground,
-              Stats& st) {
+bool ccd_hits(const fcl::CollisionGeometryd* shape, const Tf& a, const Tf& b, const Solid& ground, Stats& st) {
   ++st.ccd_queries;
   fcl::ContinuousCollisionRequestd req(10, 1e-4, fcl::CCDM_TRANS, fcl::GST_LIBCCD, fcl::CCDC_NAIVE);
   fcl::ContinuousCollisionResultd res;
-  fcl::continuousCollide(shape, a, b, &ground, Tf::Identity(), Tf::Identity(), req, res);
+  fcl::continuousCollide(shape, a, b, ground.shape.get(), ground.pose, ground.pose, req, res);
   return res.is_collide;
 }
 
@@ -168,7 +179,7 @@ bool discrete_hit(const fcl::CollisionGeometryd* s1, const Tf& t1, const fcl::Co
 // Every rule of the file comment over one swing log.
 Stats check_swings(const harness::SwingLogData& d, const std::string& where) {
   const RobotShapes shapes = robot_shapes();
-  const auto grounds = terrain_solids(d.terrain, d.angle_deg);
+  const auto grounds = terrain_solids(d);
   BOOST_TEST_REQUIRE(!grounds.empty(), where << ": terrain '" << d.terrain << "' has no collision model here");
   const steepwalk::gait::GaitConfig gc;
   const double t_lo = gc.liftoff_fraction * gc.t_swing_s, t_hi = gc.approach_fraction * gc.t_swing_s;
@@ -229,18 +240,18 @@ Stats check_swings(const harness::SwingLogData& d, const std::string& where) {
       Tf fa = Tf::Identity(), fb = Tf::Identity();
       fa.translation() = a.foot;
       fb.translation() = b.foot;
-      for (const auto& g : grounds) foot_down = foot_down || ccd_hits(foot.get(), fa, fb, *g, st);
+      for (const auto& g : grounds) foot_down = foot_down || ccd_hits(foot.get(), fa, fb, g, st);
     }
     for (const auto& g : grounds) {
-      if (ccd_hits(thigh[l].get(), capsule_pose(a.thigh_a, a.thigh_b), capsule_pose(b.thigh_a, b.thigh_b), *g, st))
+      if (ccd_hits(thigh[l].get(), capsule_pose(a.thigh_a, a.thigh_b), capsule_pose(b.thigh_a, b.thigh_b), g, st))
         hit(st.terrain_hits, "leg " + std::to_string(l) + " thigh touches the terrain", s.t_s, s.tau_s);
-      if (ccd_hits(shin[l].get(), capsule_pose(a.shin_a, a.shin_b), capsule_pose(b.shin_a, b.shin_b), *g, st))
+      if (ccd_hits(shin[l].get(), capsule_pose(a.shin_a, a.shin_b), capsule_pose(b.shin_a, b.shin_b), g, st))
         hit(st.terrain_hits, "leg " + std::to_string(l) + " shin touches the terrain", s.t_s, s.tau_s);
       if (s.tau_s >= t_lo && n.tau_s <= t_hi) {
         Tf fa = Tf::Identity(), fb = Tf::Identity();
         fa.translation() = a.foot;
         fb.translation() = b.foot;
-        if (ccd_hits(foot.get(), fa, fb, *g, st))
+        if (ccd_hits(foot.get(), fa, fb, g, st))
           hit(st.terrain_hits, "leg " + std::to_string(l) + " foot touches the terrain before touchdown", s.t_s, s.tau_s);
       }
     }
@@ -268,7 +279,7 @@ BOOST_AUTO_TEST_CASE(acceptance_walk_swings_are_collision_free) {
   std::sort(dirs.begin(), dirs.end());
   for (const auto& dir : dirs) {
     const harness::SwingLogData d = harness::read_swings((dir / "swings.csv").string());
-    if (terrain_solids(d.terrain, d.angle_deg).empty()) continue;
+    if (terrain_solids(d).empty()) continue;
     const std::string where = dir.filename().string();
     const Stats s = check_swings(d, where);
     print(where, s);
@@ -338,4 +349,50 @@ BOOST_AUTO_TEST_CASE(the_checker_finds_planted_collisions) {
   const Stats self = check_swings(crossed, "crossed");
   print("crossed", self);
   BOOST_TEST(self.self_hits > 0);
+}
+
+namespace {
+struct StepWalk {
+  harness::RunResult run;
+  Stats stats;
+};
+// 1.2 m over flat ground with a 5 cm box step 0.6 m ahead (0.6 m long, 2 m wide), with the given gait YAML.
+StepWalk walk_over_a_box_step(const std::string& controller_yaml, const std::string& label) {
+  harness::RunOptions o;
+  o.terrain = harness::TerrainKind::kBoxStep;
+  o.box_step.height_m = 0.05;
+  o.distance_m = 1.2;
+  o.controller_yaml = controller_yaml;
+  o.output_dir = (std::filesystem::temp_directory_path() / ("steepwalk-swing-collision-" + label)).string();
+  StepWalk w{harness::run_walk(o), {}};
+  w.stats = check_swings(harness::read_swings(w.run.swing_log_path), label);
+  print(label, w.stats);
+  std::printf("%s walk: pass %d, travel %.3f m, largest stance slip %.3f m, link contact ticks %ld\n", label.c_str(),
+              w.run.pass ? 1 : 0, w.run.judge.distance_m, w.run.judge.max_stance_slip_m, w.run.judge.link_contact_ticks);
+  return w;
+}
+}  // namespace
+
+// SW-VER-023, a known limitation: the planner does not see obstacles. Its swing keeps approach_height_m (3 cm) above
+// the target, which it takes at the lift-off height; over a 5 cm step the planned foot enters the step before the
+// touchdown phase (between the apex and the pre-touchdown knot), and the walk itself fails (a stance slips, a link
+// touches the step's edge).
+BOOST_AUTO_TEST_CASE(a_box_step_higher_than_the_approach_height_is_hit_before_touchdown) {
+  const StepWalk w = walk_over_a_box_step("", "step-default");
+  BOOST_TEST(w.stats.swings >= 8);
+  BOOST_TEST(w.stats.terrain_hits > 0);
+  BOOST_TEST(w.stats.first_hit.find("foot touches the terrain before touchdown") != std::string::npos, w.stats.first_hit);
+  BOOST_TEST(!w.run.pass);
+  BOOST_TEST(w.run.judge.link_contact);
+}
+
+// SW-VER-022: the same step with approach_height_m 0.08 (the step's height plus the foot's radius and a margin): every
+// planned swing is collision-free and the walk passes every criterion — the clearance the configuration must give
+// until the planner adapts it from a terrain estimate.
+BOOST_AUTO_TEST_CASE(a_box_step_within_the_approach_height_is_collision_free) {
+  const StepWalk w = walk_over_a_box_step("gait:\n  approach_height_m: 0.08\n", "step-clearance");
+  BOOST_TEST(w.stats.swings >= 8);
+  BOOST_TEST(w.stats.terrain_hits == 0, w.stats.first_hit);
+  BOOST_TEST(w.stats.self_hits == 0, w.stats.first_hit);
+  BOOST_TEST(w.run.pass);
 }

@@ -122,9 +122,11 @@ std::string SwingLog::header() {
   return h;
 }
 
-SwingLog::SwingLog(const std::string& path, const std::string& terrain, double angle_deg)
+SwingLog::SwingLog(const std::string& path, const std::string& terrain, double angle_deg,
+                   const std::array<double, 4>& box_step)
     : file_(open_or_throw(path, "swing log")) {
-  std::fprintf(file_, "# terrain=%s angle_deg=%.17g\n%s\n", terrain.c_str(), angle_deg, header().c_str());
+  std::fprintf(file_, "# terrain=%s angle_deg=%.17g box_step=%.17g,%.17g,%.17g,%.17g\n%s\n", terrain.c_str(), angle_deg,
+               box_step[0], box_step[1], box_step[2], box_step[3], header().c_str());
 }
 
 SwingLog::~SwingLog() {
@@ -163,10 +165,17 @@ SwingLogData read_swings(const std::string& path) {
     throw std::invalid_argument(path + ": line 1 does not name the terrain");
   {
     std::stringstream ss(line.substr(10));
-    std::string angle;
-    ss >> d.terrain >> angle;
+    std::string angle, box;
+    ss >> d.terrain >> angle >> box;
     if (angle.rfind("angle_deg=", 0) != 0) throw std::invalid_argument(path + ": line 1 has no angle_deg");
     d.angle_deg = std::stod(angle.substr(10));
+    if (box.rfind("box_step=", 0) != 0) throw std::invalid_argument(path + ": line 1 has no box_step");
+    std::stringstream bs(box.substr(9));
+    std::string cell;
+    for (double& v : d.box_step) {
+      if (!std::getline(bs, cell, ',')) throw std::invalid_argument(path + ": line 1: box_step needs 4 numbers");
+      v = std::stod(cell);
+    }
   }
   if (!std::getline(in, line) || line != SwingLog::header())
     throw std::invalid_argument(path + ": line 2 is not the swings.csv header");

@@ -25,6 +25,7 @@ const char* terrain_name(TerrainKind k) noexcept {
     case TerrainKind::kSlope: return "slope";
     case TerrainKind::kSlopeUp: return "slope-up";
     case TerrainKind::kGroove: return "groove";
+    case TerrainKind::kBoxStep: return "box-step";
   }
   return "unknown";
 }
@@ -90,6 +91,8 @@ sim::Terrain make_terrain(const RunOptions& o) {
     case TerrainKind::kSlopeUp:
       return sim::Terrain::plane(Vec3(-std::sin(th), 0.0, std::cos(th)), Vec3::Zero());
     case TerrainKind::kGroove: return sim::Terrain::groove(th);
+    case TerrainKind::kBoxStep:
+      return sim::Terrain::box_step(o.box_step.x_m, o.box_step.length_m, o.box_step.width_m, o.box_step.height_m);
   }
   throw std::invalid_argument("harness: unknown terrain kind " + std::to_string(static_cast<int>(o.terrain)));
 }

@@ -30,6 +30,12 @@ void check_options(const RunOptions& o) {
            std::to_string(v));
   };
   finite_range(o.angle_deg, 0.0, o.terrain == TerrainKind::kGroove ? 70.0 : 89.0, "angle_deg");
+  if (o.terrain == TerrainKind::kBoxStep) {
+    finite_range(o.box_step.x_m, 0.3, 100.0, "box_step.x_m");  // ahead of the start stand's front feet
+    finite_range(o.box_step.length_m, 0.01, 100.0, "box_step.length_m");
+    finite_range(o.box_step.width_m, 0.01, 100.0, "box_step.width_m");
+    finite_range(o.box_step.height_m, 0.001, 0.5, "box_step.height_m");
+  }
   finite_range(o.mu_sim, 1e-3, 10.0, "mu_sim");
   finite_range(o.mu_ctrl, 1e-3, 10.0, "mu_ctrl");
   finite_range(o.distance_m, 0.0, 4.5, "distance_m");  // the groove is 10 m long, the robot starts at its middle
@@ -339,7 +345,9 @@ RunResult run_walk(const RunOptions& o, const ProgressFn& progress) {
   std::unique_ptr<GrfLog> grf_log;
   std::unique_ptr<SwingLog> swing_log;
   if (!o.output_dir.empty()) {
-    swing_log = std::make_unique<SwingLog>(res.swing_log_path, terrain_name(o.terrain), o.angle_deg);
+    swing_log = std::make_unique<SwingLog>(res.swing_log_path, terrain_name(o.terrain), o.angle_deg,
+                                           std::array<double, 4>{o.box_step.x_m, o.box_step.length_m,
+                                                                 o.box_step.width_m, o.box_step.height_m});
     simulator.open_log(res.sim_log_path, o.log_rate_hz);
     clog = std::make_unique<ControllerLog>(res.controller_log_path, o.log_rate_hz, res.assumed_normal_W);
     plan_log = std::make_unique<PlanLog>(res.plan_log_path);

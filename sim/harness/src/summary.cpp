@@ -303,6 +303,12 @@ void controller(Json& j, const RunResult& r) {
 void options(Json& j, const RunOptions& o) {
   j.begin_object("options");
   j.string("terrain", terrain_name(o.terrain));
+  if (o.terrain == TerrainKind::kBoxStep) {
+    j.number("box_step_x_m", o.box_step.x_m);
+    j.number("box_step_length_m", o.box_step.length_m);
+    j.number("box_step_width_m", o.box_step.width_m);
+    j.number("box_step_height_m", o.box_step.height_m);
+  }
   j.number("angle_deg", o.angle_deg);
   j.number("mu_sim", o.mu_sim);
   j.number("mu_ctrl", o.mu_ctrl);

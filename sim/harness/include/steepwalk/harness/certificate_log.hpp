@@ -58,11 +58,13 @@ class GrfLog {
 
 /// Writes swings.csv (SW-HARN-017): every 5 ms of every swing, the true base pose and the controller's joint
 /// references (the planned joint path of the swing leg) and the true joint angles, for the collision checks of
-/// verification/. The first line names the terrain ("# terrain=<kind> angle_deg=<a>"), then the header.
+/// verification/. The first line names the terrain ("# terrain=<kind> angle_deg=<a> box_step=<x>,<length>,<width>,
+/// <height>"), then the header.
 /// @throws std::invalid_argument when the file cannot be opened.
 class SwingLog {
  public:
-  SwingLog(const std::string& path, const std::string& terrain, double angle_deg);
+  SwingLog(const std::string& path, const std::string& terrain, double angle_deg,
+           const std::array<double, 4>& box_step = {0.0, 0.0, 0.0, 0.0});
   ~SwingLog();
   SwingLog(const SwingLog&) = delete;
   SwingLog& operator=(const SwingLog&) = delete;
@@ -90,6 +92,7 @@ struct SwingSample {
 struct SwingLogData {
   std::string terrain;
   double angle_deg = 0.0;
+  std::array<double, 4> box_step{};  ///< x, length, width, height of a box-step terrain's box (m)
   std::vector<SwingSample> samples;
 };
 /// @throws std::invalid_argument naming the file and line when it is not a swings.csv.

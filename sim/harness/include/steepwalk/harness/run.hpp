@@ -37,6 +37,15 @@ enum class TerrainKind : int {
   kSlope = 1,    ///< one plane rising towards +y (the groove's left wall extended, sim::Terrain::inclined)
   kSlopeUp = 2,  ///< one plane rising towards +x: uphill in the walking direction
   kGroove = 3,   ///< V-groove z = |y| tan θ along the x axis
+  kBoxStep = 4,  ///< flat ground z = 0 with a box step (RunOptions::box_step) across the path
+};
+
+/// The box of TerrainKind::kBoxStep: x ∈ [x_m, x_m + length_m], |y| ≤ width_m / 2, z ∈ [0, height_m] (m, > 0).
+struct BoxStep {
+  double x_m = 0.6;
+  double length_m = 0.6;
+  double width_m = 2.0;
+  double height_m = 0.05;
 };
 enum class TorqueLimitMode : int { kOn = 0, kOff = 1, kLever = 2 };
 /// How --normal-error rotates the controller's normals about the groove axis (world x).
@@ -56,6 +65,7 @@ struct TruthPerturbation {
 struct RunOptions {
   TerrainKind terrain = TerrainKind::kGroove;
   double angle_deg = 50.0;          ///< groove wall or slope inclination
+  BoxStep box_step{};               ///< the step of TerrainKind::kBoxStep
   double mu_sim = 1.0;              ///< friction of the simulated terrain (static = kinetic)
   double mu_ctrl = 0.5;             ///< friction coefficient given to the controller (sw_terrain.mu)
   TorqueLimitMode torque_limits = TorqueLimitMode::kOn;
