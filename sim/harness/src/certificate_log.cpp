@@ -169,12 +169,14 @@ SwingLogData read_swings(const std::string& path) {
     ss >> d.terrain >> angle >> box;
     if (angle.rfind("angle_deg=", 0) != 0) throw std::invalid_argument(path + ": line 1 has no angle_deg");
     d.angle_deg = std::stod(angle.substr(10));
-    if (box.rfind("box_step=", 0) != 0) throw std::invalid_argument(path + ": line 1 has no box_step");
-    std::stringstream bs(box.substr(9));
-    std::string cell;
-    for (double& v : d.box_step) {
-      if (!std::getline(bs, cell, ',')) throw std::invalid_argument(path + ": line 1: box_step needs 4 numbers");
-      v = std::stod(cell);
+    if (!box.empty()) {  // absent in the logs written before box steps existed (then no box)
+      if (box.rfind("box_step=", 0) != 0) throw std::invalid_argument(path + ": line 1: '" + box + "' is not box_step=");
+      std::stringstream bs(box.substr(9));
+      std::string cell;
+      for (double& v : d.box_step) {
+        if (!std::getline(bs, cell, ',')) throw std::invalid_argument(path + ": line 1: box_step needs 4 numbers");
+        v = std::stod(cell);
+      }
     }
   }
   if (!std::getline(in, line) || line != SwingLog::header())
