@@ -50,6 +50,10 @@ add_subdirectory(sim)
 
 if(STEEPWALK_BUILD_TESTS)
   enable_testing()
+  # ctest keeps 1 KB of a passed test's output by default, also in its JUnit file; the certification report reads the
+  # figures the verification and property tests print from there (SW-CERT-001), so keep all of it.
+  file(WRITE ${PROJECT_BINARY_DIR}/CTestCustom.cmake
+       "set(CTEST_CUSTOM_MAXIMUM_PASSED_TEST_OUTPUT_SIZE 1048576)\nset(CTEST_CUSTOM_MAXIMUM_FAILED_TEST_OUTPUT_SIZE 1048576)\n")
   add_subdirectory(tests)
   if(STEEPWALK_BUILD_VERIFICATION)
     add_subdirectory(verification)

@@ -303,8 +303,9 @@ def verification(rep, results):
             continue
         outcome, t, out = rel[name]
         lines = [l for l in (out or "").splitlines()
-                 if re.search(r"(targets:|forces:|walks, \d+ swings|largest \|double|maros|rapidcheck: seed|OK, passed)", l)]
-        rows.append((name, outcome, f"{t:.0f} s", " / ".join(lines[:6]) or "(see the test's output)"))
+                 if re.search(r"(^targets:|^forces:|walks, \d+ swings|largest \|double|[Mm]aros|rapidcheck: seed|"
+                              r"OK, passed|^step-\w+ walk:)", l)]
+        rows.append((name, outcome, f"{t:.0f} s", " / ".join(lines[:8]) or "(see the test's output)"))
     if not rows:
         rep.fail("no verification/ test ran")
     md1, h1 = para("Exact arithmetic (CGAL) and collision (FCL) checks of this run (docs/verification.md): the QP "
