@@ -97,17 +97,25 @@ template <class T>
   return proper_edges(v, n, min_edge_length2) >= 3;
 }
 
-/// p strictly inside the convex CCW polygon: strictly left of every proper edge (false without an interior).
-template <class T>
-[[nodiscard]] bool strictly_inside(const Point2<T>* v, int n, const Point2<T>& p, const T& min_edge_length2) {
-  if (!has_interior(v, n, min_edge_length2)) return false;
+/// Calls f(c, ℓ²) for every proper edge a → b in order (ℓ² = squared_length(a, b) > min_edge_length2, c =
+/// cross(a, b, p)); stops at the first edge for which f returns false and returns false, else true.
+template <class T, class F>
+bool for_each_proper_edge(const Point2<T>* v, int n, const Point2<T>& p, const T& min_edge_length2, F&& f) {
   for (int i = 0; i < n; ++i) {
     const Point2<T>& a = v[i];
     const Point2<T>& b = v[(i + 1) % n];
-    if (squared_length(a, b) <= min_edge_length2) continue;
-    if (!(cross(a, b, p) > T(0))) return false;
+    const T len2 = squared_length(a, b);
+    if (len2 <= min_edge_length2) continue;
+    if (!f(cross(a, b, p), len2)) return false;
   }
   return true;
+}
+
+/// p strictly inside the convex CCW polygon: strictly left of every proper edge (false without an interior).
+template <class T>
+[[nodiscard]] bool strictly_inside(const Point2<T>* v, int n, const Point2<T>& p, const T& min_edge_length2) {
+  return has_interior(v, n, min_edge_length2) &&
+         for_each_proper_edge(v, n, p, min_edge_length2, [](const T& c, const T&) { return c > T(0); });
 }
 
 /// sgn(m)·m² of the signed distance m of p from the nearest edge line (> 0 inside), as min over the proper edges of
@@ -117,16 +125,12 @@ template <class T>
 [[nodiscard]] T signed_squared_margin(const Point2<T>* v, int n, const Point2<T>& p, const T& min_edge_length2) {
   bool first = true;
   T best(0);
-  for (int i = 0; i < n; ++i) {
-    const Point2<T>& a = v[i];
-    const Point2<T>& b = v[(i + 1) % n];
-    const T len2 = squared_length(a, b);
-    if (len2 <= min_edge_length2) continue;
-    const T c = cross(a, b, p);
+  for_each_proper_edge(v, n, p, min_edge_length2, [&](const T& c, const T& len2) {
     const T s = (c < T(0) ? -(c * c) : c * c) / len2;
     if (first || s < best) best = s;
     first = false;
-  }
+    return true;
+  });
   return best;
 }
 
@@ -134,16 +138,9 @@ template <class T>
 template <class T>
 [[nodiscard]] bool margin_at_least(const Point2<T>* v, int n, const Point2<T>& p, const T& d,
                                    const T& min_edge_length2) {
-  if (!has_interior(v, n, min_edge_length2)) return false;
-  for (int i = 0; i < n; ++i) {
-    const Point2<T>& a = v[i];
-    const Point2<T>& b = v[(i + 1) % n];
-    const T len2 = squared_length(a, b);
-    if (len2 <= min_edge_length2) continue;
-    const T c = cross(a, b, p);
-    if (c < T(0) || c * c < d * d * len2) return false;
-  }
-  return true;
+  return has_interior(v, n, min_edge_length2) &&
+         for_each_proper_edge(v, n, p, min_edge_length2,
+                              [&](const T& c, const T& len2) { return !(c < T(0) || c * c < d * d * len2); });
 }
 
 /// Signed distance of p from the nearest proper edge line (> 0 inside): min_i c_i / √(ℓ_i²). `root` is the square
@@ -153,15 +150,12 @@ template <class T, class Root>
                        const T& no_interior) {
   int edges = 0;
   T best(0);
-  for (int i = 0; i < n; ++i) {
-    const Point2<T>& a = v[i];
-    const Point2<T>& b = v[(i + 1) % n];
-    const T len2 = squared_length(a, b);
-    if (len2 <= min_edge_length2) continue;
-    const T m = cross(a, b, p) / root(len2);
+  for_each_proper_edge(v, n, p, min_edge_length2, [&](const T& c, const T& len2) {
+    const T m = c / root(len2);
     if (edges == 0 || m < best) best = m;
     ++edges;
-  }
+    return true;
+  });
   return edges >= 3 ? best : no_interior;
 }
 
