@@ -42,8 +42,9 @@ class Report:
         self.sections = []  # (title, markdown lines, html string)
         self.problems = []  # what makes the report fail
 
-    def section(self, title, md, htm):
-        self.sections.append((title, md, htm))
+    def section(self, title, *parts):
+        """A section made of parts, each a (markdown lines, html) pair from para() or table()."""
+        self.sections.append((title, [l for md, _ in parts for l in md], "".join(h for _, h in parts)))
 
     def fail(self, what):
         self.problems.append(what)
@@ -64,17 +65,14 @@ def read(path):
         return None
 
 
-def table(headers, rows):
-    """(markdown lines, html) of a table."""
+def table(headers, rows, bad=lambda row: False):
+    """(markdown lines, html) of a table; rows for which bad(row) holds are marked in the html."""
     md = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
     for r in rows:
         md.append("| " + " | ".join(str(c).replace("|", "\\|") for c in r) + " |")
     h = ["<table><thead><tr>" + "".join(f"<th>{html.escape(str(c))}</th>" for c in headers) + "</tr></thead><tbody>"]
     for r in rows:
-        cls = ""
-        text = " ".join(str(c) for c in r)
-        if re.search(r"\b(FAIL|UNVERIFIED|failed|missing)\b", text):
-            cls = ' class="bad"'
+        cls = ' class="bad"' if bad(r) else ""
         h.append(f"<tr{cls}>" + "".join(f"<td>{html.escape(str(c))}</td>" for c in r) + "</tr>")
     h.append("</tbody></table>")
     return md, "".join(h)
@@ -138,8 +136,7 @@ def identification(rep, repo):
     for p in DEPENDENCIES:
         v = sh(["dpkg-query", "-W", "-f=${Version}", p])
         rows.append((p, v or "not installed"))
-    md, h = table(["item", "value"], rows)
-    rep.section("Configuration", md, h)
+    rep.section("Configuration", table(["item", "value"], rows))
     return commit
 
 
@@ -164,23 +161,22 @@ def requirements(rep, repo, trace, labels, results):
             rep.fail(f"{rid} unverified: {detail}")
         rows.append((rid, verdict + (" (known limitation)" if r.get("limitation") else ""), detail,
                      " ".join(str(r.get("statement", "")).split())[:160]))
-    md1, h1 = para(f"{len(reqs)} requirements, {len(reqs) - unverified} verified by this run's results, "
+    summary = para(f"{len(reqs)} requirements, {len(reqs) - unverified} verified by this run's results, "
                    f"{unverified} unverified. A requirement is verified only when every test that is its evidence ran "
                    f"and passed in this run (SW-SPEC-002).")
-    md2, h2 = table(["requirement", "verdict", "evidence (outcome in this run)", "statement"], rows)
-    rep.section("Requirements → evidence", md1 + md2, h1 + h2)
+    rep.section("Requirements → evidence", summary,
+                table(["requirement", "verdict", "evidence (outcome in this run)", "statement"], rows,
+                      bad=lambda r: not r[1].startswith("verified")))
     # The other direction: every test and the requirements it is evidence for.
     back = []
     for name in sorted((labels or {}).keys()):
-        outcome = "did not run"
-        for res in results:
-            if res and name in res:
-                outcome = res[name][0] if outcome in ("did not run", "passed") else outcome
+        seen = [res[name][0] for res in results if res and name in res]
+        outcome = "did not run" if not seen else next((o for o in seen if o != "passed"), "passed")
         back.append((name, outcome, " ".join(labels[name]) or "(none: not evidence)"))
     if labels is None:
         rep.fail("no ctest inventory (build/release)")
-    md, h = table(["test", "outcome", "requirements"], back)
-    rep.section("Tests → requirements", md, h)
+    rep.section("Tests → requirements",
+                table(["test", "outcome", "requirements"], back, bad=lambda r: r[1] != "passed"))
     return reqs
 
 
@@ -196,8 +192,8 @@ def ctest_results(rep, results):
         rows.append((label, n, n - len(failed), ", ".join(failed) or "none", f"{t:.0f} s"))
         for k in failed:
             rep.fail(f"ctest {label}: {k} {res[k][0]}")
-    md, h = table(["build", "tests", "passed", "failed", "test time (sum)"], rows)
-    rep.section("Test results", md, h)
+    rep.section("Test results", table(["build", "tests", "passed", "failed", "test time (sum)"], rows,
+                                      bad=lambda r: r[3] != "none"))
 
 
 def properties(rep, results):
@@ -210,10 +206,10 @@ def properties(rep, results):
     rows = sorted(set(rows))
     if not rows:
         rep.fail("no property test printed its RapidCheck configuration")
-    md1, h1 = para("Every RapidCheck property test states its seed and its case count per property "
+    intro = para("Every RapidCheck property test states its seed and its case count per property "
                    "(RC_PARAMS in ctest; a failure replays with RC_PARAMS=\"seed=<seed>\").")
-    md2, h2 = table(["test", "build", "seed", "cases per property", "outcome"], rows)
-    rep.section("Property tests", md1 + md2, h1 + h2)
+    rep.section("Property tests", intro, table(["test", "build", "seed", "cases per property", "outcome"], rows,
+                                               bad=lambda r: r[4] != "passed"))
 
 
 def fuzzing(rep, repo, test_log):
@@ -228,18 +224,19 @@ def fuzzing(rep, repo, test_log):
     seeds = {t: len(glob.glob(os.path.join(repo, "fuzz", "corpus", t, "*"))) for t in ("fuzz_qp", "fuzz_abi")}
     open_findings = [os.path.relpath(p, os.path.join(repo, "fuzz", "open"))
                      for p in glob.glob(os.path.join(repo, "fuzz", "open", "*", "*"))]
-    md1, h1 = table(["target", "result", "inputs run", "coverage (edges)", "corpus after"], rows)
-    md2, h2 = para(f"Seed corpora (replayed by the fuzz-regression ctests, including every fixed finding): "
+    campaigns = table(["target", "result", "inputs run", "coverage (edges)", "corpus after"], rows,
+                      bad=lambda r: r[1] != "ok")
+    corpora = para(f"Seed corpora (replayed by the fuzz-regression ctests, including every fixed finding): "
                    f"fuzz_qp {seeds['fuzz_qp']} inputs, fuzz_abi {seeds['fuzz_abi']}. Open findings (fuzz/open/): "
                    f"{', '.join(open_findings) or 'none'}. Fixed findings and what they showed: docs/fuzzing.md.")
-    rep.section("Fuzzing", md1 + md2, h1 + h2)
+    rep.section("Fuzzing", campaigns, corpora)
 
 
 def coverage(rep, path):
     data = json.loads(read(path)) if read(path) else None
     if data is None:
         rep.fail("no coverage summary (gcovr of the coverage preset)")
-        rep.section("Coverage", *para("missing"))
+        rep.section("Coverage", para("missing"))
         return
     agg = {}
     for f in data.get("files", []):
@@ -262,12 +259,12 @@ def coverage(rep, path):
         goal = COVERAGE_GOAL.get(mod)
         verdict = "" if goal is None else ("meets the goal" if lines >= goal else f"below the {goal:.0f} % goal")
         rows.append((mod, f"{lines:.1f} % ({lc}/{lt})", f"{branches:.1f} % ({bc}/{bt})", verdict))
-    md1, h1 = para("Line and branch coverage of the core from the coverage preset (gcc --coverage, every ctest but the "
+    intro = para("Line and branch coverage of the core from the coverage preset (gcc --coverage, every ctest but the "
                    "acceptance walks, benchmarks and release-only tests), by module (src/<module>/ and "
                    "include/steepwalk/<module>/). Goal: 90 % of lines for model, qp, control, estimation, safety, "
                    "gait.")
-    md2, h2 = table(["module", "lines", "branches", "goal"], rows)
-    rep.section("Coverage", md1 + md2, h1 + h2)
+    rep.section("Coverage", intro, table(["module", "lines", "branches", "goal"], rows,
+                                         bad=lambda r: r[3].startswith("below")))
 
 
 def static_analysis(rep, out):
@@ -290,9 +287,10 @@ def static_analysis(rep, out):
                      "; ".join(findings[:10]) or "none"))
         if findings:
             rep.fail(f"{len(findings)} cppcheck findings")
-    md1, h1 = para("Zero unexplained findings is the bar: every suppression is in the code or .clang-tidy with its reason.")
-    md2, h2 = table(["tool", "findings", "first findings"], rows)
-    rep.section("Static analysis", md1 + md2, h1 + h2)
+    rep.section("Static analysis",
+                para("Zero unexplained findings is the bar: every suppression is in the code or .clang-tidy with its "
+                     "reason."),
+                table(["tool", "findings", "first findings"], rows, bad=lambda r: r[1] != 0))
 
 
 def verification(rep, results):
@@ -308,19 +306,19 @@ def verification(rep, results):
         rows.append((name, outcome, f"{t:.0f} s", " / ".join(lines[:8]) or "(see the test's output)"))
     if not rows:
         rep.fail("no verification/ test ran")
-    md1, h1 = para("Exact arithmetic (CGAL) and collision (FCL) checks of this run (docs/verification.md): the QP "
+    intro = para("Exact arithmetic (CGAL) and collision (FCL) checks of this run (docs/verification.md): the QP "
                    "solver against CGAL's exact QP solver; the support geometry on exact numbers; every move-CoM "
                    "target and every certified force of the acceptance walks rechecked exactly from their logs; every "
                    "planned swing checked with FCL's continuous collision.")
-    md2, h2 = table(["check", "outcome", "time", "figures"], rows)
-    rep.section("Exact geometry and collisions", md1 + md2, h1 + h2)
+    rep.section("Exact geometry and collisions", intro,
+                table(["check", "outcome", "time", "figures"], rows, bad=lambda r: r[1] != "passed"))
 
 
 def worst_tick(rep, out):
     text = read(os.path.join(out, "callgrind-walk.json"))
     if text is None:
         rep.fail("no worst-case tick measurement (scripts/callgrind-walk)")
-        rep.section("Worst-case tick", *para("missing"))
+        rep.section("Worst-case tick", para("missing"))
         return
     d = json.loads(text.strip().splitlines()[-1])
     rows = [("ticks measured (the default 50° walk, every sw_step)", d.get("ticks")),
@@ -328,15 +326,15 @@ def worst_tick(rep, out):
             ("99th percentile", d.get("p99")),
             ("largest", f"{d.get('max')} at tick {d.get('max_tick')} (t ≈ {d.get('max_tick', 0) / 1000:.3f} s)"),
             ("largest / median", f"{d.get('max', 0) / max(d.get('median', 1), 1):.2f}")]
-    md1, h1 = table(["figure", "value"], rows)
-    md2, h2 = para("Measured with callgrind (instructions inside sw_step, --toggle-collect; the sandbox allows no "
+    figures = table(["figure", "value"], rows)
+    bound = para("Measured with callgrind (instructions inside sw_step, --toggle-collect; the sandbox allows no "
                    "hardware counters). The bound argued from the code: the GRF QP's active-set iterations are capped "
                    "(qp::Settings::max_iterations, automatic cap from the problem size: 3 stages, ≤ 20 + 32 rows), the "
                    "support-region projection solves at most one LP per tick (≤ 24 vertices, phase 1 once per region), "
                    "height searches are 4 IK heights per tick, IK is closed-form, the planner runs only in ticks whose "
                    "QP did not need its torque-row stage, and no tick allocates (the malloc-guard tests). The largest "
                    "measured tick is the GRF QP's torque-row stage at a touchdown (docs/performance.md).")
-    rep.section("Worst-case tick", md1 + md2, h1 + h2)
+    rep.section("Worst-case tick", figures, bound)
 
 
 def acceptance(rep, repo):
@@ -357,13 +355,16 @@ def acceptance(rep, repo):
             seeds.append(bool(s.get("pass")))
     if not rows:
         rep.fail("no acceptance walk summaries")
-    md1, h1 = para("The acceptance walks of this run (ctest -L acceptance; their ctests assert each verdict: a pass, "
+    intro = para("The acceptance walks of this run (ctest -L acceptance; their ctests assert each verdict: a pass, "
                    "or a registered known failure with its cause). FAIL rows are the registered known failures and "
                    "the baselines, which must fail.")
-    md2, h2 = table(["walk", "verdict", "true travel (m)", "largest stance slip (cm)", "SW_OK ticks (%)", "fell"], rows)
+    # Not marked: a failing walk here is the verdict its test asserts (a baseline or a registered known failure).
+    walks = table(["walk", "verdict", "true travel (m)", "largest stance slip (cm)", "SW_OK ticks (%)", "fell"], rows)
     img = figure(figs)
-    h3 = f'<img alt="travel and slip of every acceptance walk" src="data:image/png;base64,{img}"/>' if img else ""
-    rep.section("Acceptance walks", md1 + md2 + (["(figure in report.html)", ""] if img else []), h1 + h2 + h3)
+    fig = ((["(figure in report.html)", ""],
+            f'<img alt="travel and slip of every acceptance walk" src="data:image/png;base64,{img}"/>') if img
+           else ([], ""))
+    rep.section("Acceptance walks", intro, walks, fig)
     # The statistical claim of the randomized (seeded) trials.
     n = len(seeds)
     k = n - sum(seeds)
@@ -378,7 +379,7 @@ def acceptance(rep, repo):
     else:
         text = "No randomized trial ran."
         rep.fail("no randomized acceptance trial")
-    rep.section("Statistical claim", *para(text))
+    rep.section("Statistical claim", para(text))
 
 
 def figure(figs):
@@ -414,10 +415,10 @@ def limitations(rep, reqs, trace):
         v = (trace or {}).get(r["id"], {})
         rows.append((r["id"], " ".join(str(r.get("statement", "")).split()), ", ".join(r.get("tests", [])),
                      "asserted by this run" if v.get("verified") else "UNVERIFIED"))
-    md1, h1 = para("Known limitations, each a registered test that asserts the failure and its cause with numbers (a "
+    intro = para("Known limitations, each a registered test that asserts the failure and its cause with numbers (a "
                    "fix or a regression both turn it red).")
-    md2, h2 = table(["requirement", "limitation", "registered tests", "this run"], rows)
-    rep.section("Known limitations", md1 + md2, h1 + h2)
+    rep.section("Known limitations", intro, table(["requirement", "limitation", "registered tests", "this run"], rows,
+                                                  bad=lambda r: r[3] != "asserted by this run"))
 
 
 CSS = """body{font-family:sans-serif;margin:2em;max-width:1200px;color:#222}table{border-collapse:collapse;margin:0.5em 0 1.5em}

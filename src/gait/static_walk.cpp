@@ -133,7 +133,7 @@ void StaticWalk::reset(const GaitInput& in) noexcept {
   com_spline_.set_constant(in.com_W);
   com_spline_start_s_ = in.time_s;
   com_target_W_ = in.com_W;
-  region_ = SupportRegion{};
+  last_plan_ = StepPlan{};
   planner_.cancel();
   height_search_.cancel();
   stance_ = {true, true, true, true};
@@ -178,7 +178,7 @@ void StaticWalk::use_plan(const StepPlan& plan) noexcept {
   counters_.target_checks += plan.target_checks;
   counters_.target_moves += plan.target_moves;
   if (plan.region_failed) ++counters_.region_failures;
-  region_ = plan.region;
+  last_plan_ = plan;  // SW-GAIT-031: the record of the target (and its region) the step moves to
 }
 
 void StaticWalk::count_height(HeightSearch::Outcome outcome) noexcept {
@@ -251,7 +251,6 @@ void StaticWalk::start_step(const GaitInput& in) noexcept {
   }
   const StepPlan& plan = planner_.plan();
   use_plan(plan);
-  last_plan_ = plan;  // SW-GAIT-031: the record of the target this step moves to
   ++plan_sequence_;
   count_height(plan.height_outcome);
   com_target_W_ = Vec3(plan.com_target_W.x(), plan.com_target_W.y(), plan.height);

@@ -9,6 +9,7 @@
 #include <steepwalk/harness/certificate_log.hpp>
 #include <steepwalk/harness/run.hpp>
 
+#include <bit>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -205,7 +206,7 @@ BOOST_AUTO_TEST_CASE(a_walk_logs_every_target_and_every_grf_record) {
   harness::read_grf_log(r.grf_log_path, [&](const harness::GrfTick& t) {
     ++ticks;
     if (!t.certified) ++uncertified;
-    const int n = __builtin_popcount(t.mask);
+    const int n = std::popcount(static_cast<unsigned>(t.mask));
     (n == 3 ? three : n == 4 ? four : other) += 1;
   });
   BOOST_TEST(ticks >= r.judge.ticks - 2);

@@ -108,8 +108,9 @@ class StaticWalk {
   /// Latched when a swing search ended without ground (until reset()).
   [[nodiscard]] bool no_ground() const noexcept { return no_ground_; }
   /// The plan of the latest step's move-CoM target (SW-GAIT-031): the stance contact points it was chosen from, the
-  /// target and the margins the planner claims for it. plan_sequence() counts the targets since construction (0: no
-  /// step yet); a host that logs the plan when it changes logs every target.
+  /// target, the support region it was placed in and the margins the planner claims for it (cleared by reset()).
+  /// plan_sequence() counts the steps' targets since construction (0: no step yet); a host that logs the plan when
+  /// the count changes logs every target.
   [[nodiscard]] const StepPlan& last_plan() const noexcept { return last_plan_; }
   [[nodiscard]] std::uint64_t plan_sequence() const noexcept { return plan_sequence_; }
   /// What ended the search of the no-ground event (kNone while no_ground() is false).
@@ -124,7 +125,7 @@ class StaticWalk {
   /// Planned touchdown point (foot centre, W, m) of the current or last swing.
   [[nodiscard]] const Vec3& swing_target_W() const noexcept { return swing_target_W_; }
   /// Support region and CoM target (W, horizontal) of the current or last move-CoM.
-  [[nodiscard]] const SupportRegion& support_region() const noexcept { return region_; }
+  [[nodiscard]] const SupportRegion& support_region() const noexcept { return last_plan_.region; }
   [[nodiscard]] const Vec3& com_target_W() const noexcept { return com_target_W_; }
   [[nodiscard]] const Vec3& walk_direction_W() const noexcept { return heading_W_; }
   [[nodiscard]] const GaitCounters& counters() const noexcept { return counters_; }
@@ -195,7 +196,6 @@ class StaticWalk {
   Quintic<3> com_spline_;
   double com_spline_start_s_ = 0.0;
   Vec3 com_target_W_ = Vec3::Zero();
-  SupportRegion region_{};
   double f_start_N_ = 0.0;  // unload: f_max at the start; load: f_max at the start
   double load_duration_s_ = 0.0;
   double f_pin_N_ = 0.0;  // load: f_min at the start (the touchdown force), ramped to f_min_N
